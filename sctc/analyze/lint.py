@@ -1,0 +1,166 @@
+"""Structural lint checks over a lowered skill (the first checks; deep analysis comes later).
+
+Each check returns diagnostics with a code, a location and, where it helps, a fix hint.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from sctc import ir
+from sctc.diagnostics import Diagnostic, error, warning
+from sctc.parse import ast as A
+
+
+def reachable(skill: ir.Skill) -> set[str]:
+    seen: set[str] = set()
+    try:
+        todo = [skill.initial.name]
+    except StopIteration:
+        return seen
+    while todo:
+        n = todo.pop()
+        if n in seen:
+            continue
+        seen.add(n)
+        todo += [t.target for t in skill.phase(n).transitions]
+    return seen
+
+
+def check_reachability(skill: ir.Skill) -> list[Diagnostic]:
+    out = []
+    seen = reachable(skill)
+    for p in skill.phases:
+        if p.name not in seen:
+            out.append(
+                warning(
+                    "unreachable-phase",
+                    f"phase `{p.name}` can never be entered",
+                    p.span,
+                    "add a transition to it, or remove it",
+                )
+            )
+    return out
+
+
+def check_exits(skill: ir.Skill) -> list[Diagnostic]:
+    out = []
+    for p in skill.phases:
+        if p.terminal is None and not p.transitions:
+            out.append(
+                error(
+                    "no-exit",
+                    f"phase `{p.name}` has no way out and does not end the skill",
+                    p.span,
+                    f"add a transition, or mark it `phase {p.name} success` (or `abort`)",
+                )
+            )
+    if not any(p.terminal == "success" for p in skill.phases):
+        out.append(
+            warning(
+                "no-success",
+                f"skill `{skill.name}` has no phase that ends in success",
+                skill.phases[0].span if skill.phases else None,
+                "mark the last phase `success`",
+            )
+        )
+    return out
+
+
+def _fixed_key(c: ir.Bound):
+    if isinstance(c.expr, ir.Dof) and c.lo == c.hi:
+        return (c.expr.subject, c.expr.dof, c.expr.ref)
+    return None
+
+
+def check_fixed_values(skill: ir.Skill) -> list[Diagnostic]:
+    out = []
+    for p in skill.phases:
+        seen: dict[object, ir.Bound] = {}
+        for c in p.constraints:
+            if not isinstance(c, ir.Bound):
+                continue
+            key = _fixed_key(c)
+            if key is None:
+                continue
+            if key in seen:
+                first = seen[key]
+                if abs(first.lo - c.lo) > 1e-12:
+                    out.append(
+                        error(
+                            "conflicting-fixed",
+                            f"phase `{p.name}` fixes "
+                            f"{c.expr.dof} twice, to {first.lo:g} and {c.lo:g}",
+                            c.span,
+                            "keep one of the two",
+                        )
+                    )
+                else:
+                    out.append(
+                        warning(
+                            "duplicate-constraint",
+                            f"phase `{p.name}` fixes {c.expr.dof} to {c.lo:g} twice",
+                            c.span,
+                        )
+                    )
+            else:
+                seen[key] = c
+    return out
+
+
+def check_unused_blocks(module: A.Module, used: set[str]) -> list[Diagnostic]:
+    """Blocks defined in the skill's own file and used by no phase."""
+    if not module.skills:
+        return []
+    return [
+        warning(
+            "unused-block",
+            f"block `{b.name}` is never used",
+            b.span,
+            "remove it, or move it to a library file",
+        )
+        for b in module.blocks
+        if b.name not in used
+    ]
+
+
+def check_channels(skill: ir.Skill) -> list[Diagnostic]:
+    """Interface channels no phase maps (a warning: the user's input does nothing)."""
+    used: set[str] = set()
+
+    def walk(x: object) -> None:
+        if isinstance(x, ir.Input):
+            used.add(x.channel)
+        elif isinstance(x, ir.NormalizedScalar):
+            used.update(c for c in x.channels if c)
+        elif isinstance(x, ir.Binary):
+            walk(x.left)
+            walk(x.right)
+
+    for p in skill.phases:
+        for m in p.mappings:
+            for c in m.components:
+                walk(c)
+    out = []
+    for ch in skill.interface.channels:
+        if ch not in used and any(p.mappings for p in skill.phases):
+            out.append(
+                warning(
+                    "unused-channel",
+                    f"input channel `{ch}` is mapped in no phase",
+                    skill.phases[0].span if skill.phases else None,
+                    "map it, or drop it from `interface:`",
+                )
+            )
+    return out
+
+
+def lint(skill: ir.Skill, module: A.Module, used_blocks: set[str]) -> list[Diagnostic]:
+    checks: Iterable[list[Diagnostic]] = (
+        check_reachability(skill),
+        check_exits(skill),
+        check_fixed_values(skill),
+        check_unused_blocks(module, used_blocks),
+        check_channels(skill),
+    )
+    return [d for c in checks for d in c]

@@ -1,0 +1,139 @@
+"""Loading a skill file with its imports, confined to the skill search path."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from sctc.diagnostics import Diagnostic, did_you_mean, error
+from sctc.ir import Span
+from sctc.parse import ast as A
+from sctc.parse import parse_text
+from sctc.paths import skills_dir
+from sctc.source import read
+
+MAX_IMPORTS = 200
+
+
+@dataclass(frozen=True)
+class Program:
+    """A root module, the modules it imports, and every source text (for diagnostics)."""
+
+    root: A.Module
+    modules: tuple[A.Module, ...]
+    sources: tuple[tuple[str, str], ...]
+
+    def blocks(self) -> dict[str, A.BlockDef]:
+        out: dict[str, A.BlockDef] = {}
+        for m in self.modules:
+            for b in m.blocks:
+                out.setdefault(b.name, b)
+        return out
+
+    @property
+    def source_map(self) -> dict[str, str]:
+        return dict(self.sources)
+
+
+def search_path(extra: tuple[str, ...] = ()) -> tuple[Path, ...]:
+    """Roots imports may come from: ``extra``, ``$SCTC_PATH`` entries, the bundled skills."""
+    roots = [Path(p) for p in extra]
+    env = os.environ.get("SCTC_PATH", "")
+    roots += [Path(p) for p in env.split(os.pathsep) if p]
+    roots.append(skills_dir())
+    return tuple(r.resolve() for r in roots if r.is_dir())
+
+
+def _inside(path: Path, roots: tuple[Path, ...]) -> bool:
+    return any(path == r or r in path.parents for r in roots)
+
+
+def resolve_import(
+    spec: str, importer: Path, roots: tuple[Path, ...], span: Span
+) -> tuple[Path | None, Diagnostic | None]:
+    """Find ``spec`` next to the importer, then under each root; never outside the roots."""
+    if not spec or spec.startswith(("/", "\\")) or ":" in spec or "\\" in spec:
+        return None, error(
+            "import-outside-path",
+            f"import `{spec}` must be a relative path",
+            span,
+            "write a path relative to the skill search path",
+        )
+    if not spec.endswith((".sct", ".yaml", ".yml")):
+        return None, error("import-kind", f"import `{spec}` is not a .sct or .yaml file", span)
+    allowed = roots + (importer.parent.resolve(),)
+    candidates = [importer.parent / spec] + [r / spec for r in roots]
+    for c in candidates:
+        rc = c.resolve()
+        if rc.is_file():
+            if not _inside(rc, allowed):
+                return None, error(
+                    "import-outside-path",
+                    f"import `{spec}` resolves outside the skill search path",
+                    span,
+                    "keep library files under skills/ or a folder in $SCTC_PATH",
+                )
+            return rc, None
+    names = []
+    for r in roots:
+        names += [str(p.relative_to(r)) for p in r.rglob("*.sct")]
+    return None, error(
+        "import-not-found",
+        f"cannot find `{spec}` on the skill search path",
+        span,
+        did_you_mean(spec, names),
+    )
+
+
+def load_module(path: Path) -> tuple[A.Module | None, str | None, list[Diagnostic]]:
+    """Read and parse one file (.sct or the paper's YAML)."""
+    src, diags = read(path)
+    if src is None:
+        return None, None, diags
+    if path.suffix in (".yaml", ".yml"):
+        from sctc.yamlskill import parse_yaml_text
+
+        module, d = parse_yaml_text(src.text, src.path)
+    else:
+        module, d = parse_text(src.text, src.path)
+    return module, src.text, diags + d
+
+
+def load_program(
+    path: str | Path, extra_roots: tuple[str, ...] = ()
+) -> tuple[Program | None, list[Diagnostic]]:
+    """Load a skill file and, transitively, what it imports."""
+    p = Path(path)
+    root, text, diags = load_module(p)
+    if root is None:
+        return None, diags
+    sources = [(str(p), text or "")]
+    roots = search_path(extra_roots) + (p.parent.resolve(),)
+    modules = [root]
+    seen = {p.resolve()}
+    queue = [(root, p)]
+    while queue:
+        mod, mpath = queue.pop(0)
+        for imp in mod.imports:
+            target, d = resolve_import(imp.path, mpath, roots, imp.span)
+            if d:
+                diags.append(d)
+                continue
+            assert target is not None
+            if target in seen:
+                continue
+            if len(seen) >= MAX_IMPORTS:
+                diags.append(
+                    error("too-many-imports", f"more than {MAX_IMPORTS} files imported", imp.span)
+                )
+                break
+            seen.add(target)
+            m, t, d2 = load_module(target)
+            diags += d2
+            if m is None:
+                continue
+            sources.append((str(target), t or ""))
+            modules.append(m)
+            queue.append((m, target))
+    return Program(root, tuple(modules), tuple(sources)), diags

@@ -1,0 +1,260 @@
+"""The ``sctc`` command line. Exit codes: 0 clean, 1 errors (or a failed run), 2 usage."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from sctc import __version__
+from sctc.diagnostics import Diagnostic, render_json, render_text, summary
+
+
+def _print_diags(
+    diags: list[Diagnostic], sources: dict[str, str], fmt: str, stream=sys.stderr
+) -> None:
+    if fmt == "json":
+        print(render_json(diags), file=sys.stdout)
+    elif diags:
+        print(render_text(diags, sources), file=stream)
+
+
+def _check(args, run_lint: bool) -> tuple[int, list]:
+    from sctc.frontend import check_file
+
+    results = []
+    all_diags: list[Diagnostic] = []
+    sources: dict[str, str] = {}
+    worst = 0
+    for f in args.files:
+        res = check_file(f, run_lint=run_lint, extra_roots=tuple(args.path or ()))
+        results.append((f, res))
+        all_diags += res.diagnostics
+        sources.update(res.sources)
+        if not res.ok:
+            worst = 1
+    _print_diags(all_diags, sources, args.format)
+    return worst, results
+
+
+def cmd_compile(args) -> int:
+    code, results = _check(args, run_lint=False)
+    if code:
+        if args.format != "json":
+            print(summary([d for _, r in results for d in r.diagnostics]), file=sys.stderr)
+        return code
+    for f, res in results:
+        sk = res.skill
+        n_c = sum(len(p.constraints) for p in sk.phases)
+        n_t = sum(len(p.transitions) for p in sk.phases)
+        if args.output:
+            try:
+                from sctc import artifact
+            except ImportError:
+                print(
+                    "sctc: writing artifacts needs the runtime (sctc.artifact), which this "
+                    "installation lacks",
+                    file=sys.stderr,
+                )
+                return 1
+            out = Path(args.output)
+            if len(results) > 1:
+                out = out / (Path(f).stem + ".sctc")
+            artifact.write_artifact(sk, out, codegen=args.codegen)
+            if args.format != "json":
+                print(f"{f}: wrote {out}")
+        elif args.format != "json":
+            print(
+                f"{f}: ok: skill {sk.name}, {len(sk.phases)} phases, {n_c} constraints, "
+                f"{n_t} transitions"
+            )
+    return 0
+
+
+def cmd_lint(args) -> int:
+    code, results = _check(args, run_lint=True)
+    if args.format != "json":
+        diags = [d for _, r in results for d in r.diagnostics]
+        print(
+            summary(diags) if diags else f"{len(results)} file(s): no issues found",
+            file=sys.stderr if diags else sys.stdout,
+        )
+    return code
+
+
+def cmd_fmt(args) -> int:
+    from sctc.fmt import format_module
+    from sctc.parse import parse_text
+    from sctc.source import read
+
+    worst = 0
+    for f in args.files:
+        src, diags = read(f)
+        module = None
+        if src is not None:
+            module, diags = parse_text(src.text, src.path)
+        if module is None:
+            _print_diags(diags, {src.path: src.text} if src else {}, "text")
+            worst = 1
+            continue
+        out = format_module(module, src.text)
+        if args.check:
+            if out != src.text:
+                print(f"{f}: would reformat", file=sys.stderr)
+                worst = 1
+        elif args.in_place:
+            if out != src.text:
+                Path(f).write_text(out, encoding="utf-8")
+                print(f"{f}: reformatted")
+        else:
+            sys.stdout.write(out)
+    return worst
+
+
+def cmd_convert(args) -> int:
+    from sctc.analyze.program import load_module
+    from sctc.fmt import format_module
+    from sctc.yamlskill.exporter import to_yaml
+
+    src = Path(args.file)
+    module, text, diags = load_module(src)
+    if module is None or any(d.is_error for d in diags):
+        _print_diags(diags, {str(src): text or ""}, "text")
+        return 1
+    out = Path(args.output) if args.output else None
+    to = args.to or (
+        out.suffix.lstrip(".") if out else ("sct" if module.kind == "yaml" else "yaml")
+    )
+    if to in ("yml",):
+        to = "yaml"
+    if to not in ("sct", "yaml"):
+        print(f"sctc convert: cannot convert to `{to}`; use .sct or .yaml", file=sys.stderr)
+        return 2
+    result = (
+        format_module(module, text if module.kind == "sct" else None)
+        if to == "sct"
+        else to_yaml(module)
+    )
+    if out:
+        out.write_text(result, encoding="utf-8")
+        print(f"{src} -> {out}")
+    else:
+        sys.stdout.write(result)
+    return 0
+
+
+def cmd_tasks(args) -> int:
+    from sctc.objects import load_db, load_world
+    from sctc.tasks import available_tasks
+
+    db = load_db()
+    world, diags = load_world(args.scene, db)
+    if world is None or any(d.is_error for d in diags):
+        _print_diags(diags, {}, "text")
+        return 1
+    tasks = available_tasks(world, db)
+    if args.format == "json":
+        print(
+            json.dumps(
+                {
+                    "world": world.path,
+                    "tasks": [
+                        {
+                            "skill": t.skill,
+                            "path": t.path,
+                            "binding": dict(t.binding),
+                            "needs_in_hand": list(t.needs_in_hand),
+                        }
+                        for t in tasks
+                    ],
+                },
+                indent=2,
+            )
+        )
+    else:
+        names = ", ".join(f"{i.name} ({i.cls})" for i in world.instances)
+        print(f"objects: {names}")
+        for t in tasks:
+            print("  " + t.label())
+        if not tasks:
+            print("  no skill applies to these objects")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="sctc", description="Shared Control Template compiler")
+    p.add_argument("--version", action="version", version=f"sctc {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+
+    def files_cmd(name: str, help_: str):
+        c = sub.add_parser(name, help=help_)
+        c.add_argument("files", nargs="+", metavar="SKILL", help=".sct or .yaml skill files")
+        c.add_argument("--format", choices=("text", "json"), default="text")
+        c.add_argument(
+            "--path",
+            action="append",
+            metavar="DIR",
+            help="add a folder to the skill search path (imports)",
+        )
+        return c
+
+    c = files_cmd("compile", "check a skill and compile it (with -o, write an artifact)")
+    c.add_argument("-o", "--output", metavar="OUT", help="write a .sctc artifact")
+    c.add_argument(
+        "--codegen",
+        choices=("none", "c"),
+        default="none",
+        help="also emit C and build a shared library",
+    )
+    c.set_defaults(fn=cmd_compile)
+    c = files_cmd("lint", "check a skill for mistakes")
+    c.set_defaults(fn=cmd_lint)
+
+    c = sub.add_parser("fmt", help="print a .sct file in canonical form")
+    c.add_argument("files", nargs="+", metavar="SKILL")
+    g = c.add_mutually_exclusive_group()
+    g.add_argument("-i", "--in-place", action="store_true", help="rewrite the files")
+    g.add_argument("--check", action="store_true", help="exit 1 if a file would change")
+    c.set_defaults(fn=cmd_fmt)
+
+    c = sub.add_parser("convert", help="convert between the paper's YAML and .sct")
+    c.add_argument("file", metavar="SKILL")
+    c.add_argument("-o", "--output", metavar="OUT")
+    c.add_argument("--to", choices=("sct", "yaml"))
+    c.set_defaults(fn=cmd_convert)
+
+    c = sub.add_parser("tasks", help="list the skills that apply to a world's objects")
+    c.add_argument("scene", metavar="WORLD", help="a world file, or kitchen, drawer, door")
+    c.add_argument("--format", choices=("text", "json"), default="text")
+    c.set_defaults(fn=cmd_tasks)
+
+    _register_optional(sub)
+    return p
+
+
+def _register_optional(sub) -> None:
+    """Commands whose implementation lives in other packages (runtime, simulation)."""
+    try:
+        from sctc import commands
+    except ImportError:
+        return
+    commands.register(sub)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "fn", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.fn(args) or 0)
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,105 @@
+"""Diagnostics: located errors and warnings, rendered mypy-style or as JSON.
+
+``path:line:col: error: message [code]`` followed by the source line and a caret, and a
+``hint:`` line when there is a suggestion.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+from collections.abc import Iterable, Sequence
+from dataclasses import asdict, dataclass
+
+from sctc.ir import Span
+
+ERROR = "error"
+WARNING = "warning"
+NOTE = "note"
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    severity: str
+    code: str
+    message: str
+    span: Span | None = None
+    hint: str | None = None
+
+    @property
+    def is_error(self) -> bool:
+        return self.severity == ERROR
+
+
+def error(code: str, message: str, span: Span | None, hint: str | None = None) -> Diagnostic:
+    return Diagnostic(ERROR, code, message, span, hint)
+
+
+def warning(code: str, message: str, span: Span | None, hint: str | None = None) -> Diagnostic:
+    return Diagnostic(WARNING, code, message, span, hint)
+
+
+def did_you_mean(name: str, candidates: Iterable[str]) -> str | None:
+    """A hint naming the closest candidate, or None."""
+    close = difflib.get_close_matches(name, sorted(set(candidates)), n=1, cutoff=0.6)
+    return f"did you mean `{close[0]}`?" if close else None
+
+
+def has_errors(diags: Iterable[Diagnostic]) -> bool:
+    return any(d.is_error for d in diags)
+
+
+def sort_key(d: Diagnostic) -> tuple:
+    s = d.span
+    return (s.path, s.line, s.column) if s else ("", 0, 0)
+
+
+def render_text(diags: Sequence[Diagnostic], sources: dict[str, str] | None = None) -> str:
+    """Render diagnostics as text; ``sources`` maps a path to its text for the caret line."""
+    sources = sources or {}
+    out: list[str] = []
+    for d in diags:
+        s = d.span
+        if s is None:
+            loc = ""
+        elif s.line <= 0:
+            loc = f"{s.path}: "
+        else:
+            loc = f"{s.path}:{s.line}:{s.column}: "
+        out.append(f"{loc}{d.severity}: {d.message} [{d.code}]")
+        if s and s.path in sources and s.line > 0:
+            lines = sources[s.path].splitlines()
+            if s.line <= len(lines):
+                src = lines[s.line - 1].expandtabs(1)
+                if len(src) > 200:
+                    start = max(0, s.column - 100)
+                    src = src[start : start + 200]
+                    col = s.column - start
+                else:
+                    col = s.column
+                width = 1
+                if s.end_line == s.line and s.end_column > s.column:
+                    width = min(s.end_column - s.column, max(1, len(src) - col + 1))
+                out.append(f"    {src}")
+                out.append("    " + " " * max(0, col - 1) + "^" * max(1, width))
+        if d.hint:
+            out.append(f"    hint: {d.hint}")
+    return "\n".join(out)
+
+
+def render_json(diags: Sequence[Diagnostic]) -> str:
+    items = []
+    for d in diags:
+        item = asdict(d)
+        if d.span is None:
+            item["span"] = None
+        items.append(item)
+    return json.dumps({"diagnostics": items}, indent=2)
+
+
+def summary(diags: Sequence[Diagnostic]) -> str:
+    n_err = sum(1 for d in diags if d.severity == ERROR)
+    n_warn = sum(1 for d in diags if d.severity == WARNING)
+    if not n_err and not n_warn:
+        return "no issues found"
+    return f"{n_err} error{'s' if n_err != 1 else ''}, {n_warn} warning{'s' if n_warn != 1 else ''}"

@@ -1,0 +1,95 @@
+"""The front end in one call: read, parse, resolve imports, lower to IR, lint."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import NamedTuple
+
+from sctc import ir
+from sctc.analyze.lint import lint
+from sctc.analyze.program import Program, load_program
+from sctc.diagnostics import Diagnostic, error, sort_key
+from sctc.lower.skill import lower_skill
+from sctc.objects.db import ObjectDB, load_db
+
+
+class CheckResult(NamedTuple):
+    """What the front end made of a file: the IR (None on errors), diagnostics, sources."""
+
+    skill: ir.Skill | None
+    diagnostics: list[Diagnostic]
+    sources: dict[str, str]
+    program: Program | None
+
+    @property
+    def ok(self) -> bool:
+        return self.skill is not None and not any(d.is_error for d in self.diagnostics)
+
+
+def _dedupe(diags: list[Diagnostic]) -> list[Diagnostic]:
+    seen, out = set(), []
+    for d in diags:
+        key = (d.code, d.message, d.span)
+        if key not in seen:
+            seen.add(key)
+            out.append(d)
+    return sorted(out, key=sort_key)
+
+
+def check_file(
+    path: str | Path,
+    db: ObjectDB | None = None,
+    skill_name: str | None = None,
+    run_lint: bool = True,
+    extra_roots: tuple[str, ...] = (),
+) -> CheckResult:
+    """Compile a skill file to IR; never raises on bad input."""
+    db = db or load_db()
+    program, diags = load_program(path, extra_roots)
+    if program is None:
+        return CheckResult(None, _dedupe(diags), {}, None)
+    sources = program.source_map
+    root = program.root
+    if not root.skills:
+        if not root.blocks and not any(d.is_error for d in diags):
+            diags.append(
+                error(
+                    "no-skill",
+                    "the file defines no skill",
+                    ir.Span(str(path), 1, 1),
+                    "start with `skill NAME(param: class)`",
+                )
+            )
+        return CheckResult(None, _dedupe(diags), sources, program)
+    skills = root.skills
+    if skill_name is not None:
+        skills = tuple(s for s in skills if s.name == skill_name)
+        if not skills:
+            diags.append(
+                error(
+                    "unknown-skill",
+                    f"the file has no skill `{skill_name}`",
+                    ir.Span(str(path), 1, 1),
+                )
+            )
+            return CheckResult(None, _dedupe(diags), sources, program)
+    elif len(skills) > 1:
+        diags.append(
+            error(
+                "several-skills",
+                "a file holds one skill",
+                skills[1].span,
+                "move the others to their own files",
+            )
+        )
+        return CheckResult(None, _dedupe(diags), sources, program)
+    skill_ast = skills[0]
+    if any(d.is_error for d in diags):
+        return CheckResult(None, _dedupe(diags), sources, program)
+    skill, d2, used = lower_skill(skill_ast, program.blocks(), db, root.kind, sources)
+    diags += d2
+    if skill is not None and run_lint:
+        diags += lint(skill, root, used)
+    if any(d.is_error for d in diags):
+        skill = None
+    return CheckResult(skill, _dedupe(diags), sources, program)

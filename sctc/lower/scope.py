@@ -1,0 +1,204 @@
+"""Name resolution: dotted references to frames, DoFs, channels and well-known names."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from sctc import ir
+from sctc.diagnostics import Diagnostic, did_you_mean, error
+from sctc.objects.db import ObjectDB
+from sctc.parse import ast as A
+
+DOF_ALIASES = {
+    "x": "x",
+    "y": "y",
+    "z": "z",
+    "roll": "roll",
+    "pitch": "pitch",
+    "yaw": "yaw",
+    "alpha": "roll",
+    "beta": "pitch",
+    "gamma": "yaw",
+}
+AXES = ("x", "y", "z")
+WORLD = ir.WorldFrame("world", "origin")
+# Well-known roles every skill can name, and their object classes.
+BUILTIN_ROLES = {"ee": "ee", "wheelchair": "wheelchair", "world": "world"}
+
+
+class ResolveError(Exception):
+    def __init__(self, diag: Diagnostic):
+        super().__init__(diag.message)
+        self.diag = diag
+
+
+@dataclass(frozen=True)
+class Role:
+    name: str
+    cls: str
+    in_hand: bool = False
+
+
+@dataclass
+class Scope:
+    """What names mean inside one skill (mutable only while the skill is being lowered)."""
+
+    db: ObjectDB
+    roles: dict[str, Role]
+    frames: dict[str, ir.FrameExpr]
+    channels: tuple[str, ...]
+    trigger: bool
+    goal_role: str | None
+    used_frames: set[str] = field(default_factory=set)
+
+    # ----------------------------------------------------------------- frames
+    def names(self) -> list[str]:
+        return list(self.roles) + list(self.frames) + list(BUILTIN_ROLES) + list(self.channels)
+
+    def role_frame(self, role: str, frame: str, span) -> ir.FrameExpr:
+        """Frame ``frame`` of the object bound to ``role``."""
+        if role == "ee":
+            specs = self.db.frames("ee")
+            if frame not in specs:
+                raise ResolveError(
+                    error(
+                        "unknown-frame",
+                        f"the end-effector has no frame `{frame}`",
+                        span,
+                        did_you_mean(frame, specs),
+                    )
+                )
+            return ir.EEFrame(frame, None, specs[frame].offset)
+        if role in ("world",):
+            return WORLD
+        cls = "wheelchair" if role == "wheelchair" else self.roles[role].cls
+        specs = self.db.frames(cls)
+        if frame not in specs:
+            raise ResolveError(
+                error(
+                    "unknown-frame",
+                    f"`{role}` is a `{cls}`, which has no frame `{frame}`",
+                    span,
+                    did_you_mean(frame, specs) or f"its frames are: {', '.join(sorted(specs))}",
+                )
+            )
+        spec = specs[frame]
+        if spec.facing_body is not None:
+            body = self.role_frame(role, spec.facing_body, span)
+            trole, tframe = spec.facing_toward or ("goal", "opening")
+            if trole == "goal":
+                if self.goal_role is None:
+                    raise ResolveError(
+                        error(
+                            "no-goal",
+                            f"frame `{role}.{frame}` faces the skill's goal, but the skill "
+                            "has no target parameter",
+                            span,
+                            "add a parameter such as `target: container`",
+                        )
+                    )
+                trole = self.goal_role
+            toward = self.role_frame(trole, tframe, span)
+            return ir.FacingFrame(f"{role}.{frame}", body, toward, WORLD)
+        if role != "wheelchair" and self.roles[role].in_hand:
+            return ir.EEFrame(frame, role, spec.offset)
+        return ir.WorldFrame(role, frame, spec.offset)
+
+    def frame(self, ref: A.Ref, allow_rest: int = 1) -> tuple[ir.FrameExpr, tuple[str, ...]]:
+        """Resolve the frame part of ``ref``; return it and the remaining parts (a DoF...)."""
+        parts = ref.parts
+        head = parts[0]
+        if head in self.frames:
+            self.used_frames.add(head)
+            frame, rest = self.frames[head], parts[1:]
+        elif head in self.roles or head in BUILTIN_ROLES:
+            cls = self.roles[head].cls if head in self.roles else BUILTIN_ROLES[head]
+            specs = self.db.frames(cls)
+            if len(parts) > 1 and parts[1] in specs:
+                frame, rest = self.role_frame(head, parts[1], ref.span), parts[2:]
+            else:
+                default = "tcp" if head == "ee" else "origin"
+                frame, rest = self.role_frame(head, default, ref.span), parts[1:]
+                if rest and rest[0] not in DOF_ALIASES and rest[0] not in ("position",):
+                    raise ResolveError(
+                        error(
+                            "unknown-frame",
+                            f"`{head}` is a `{cls}`, which has no frame `{rest[0]}`",
+                            ref.span,
+                            did_you_mean(rest[0], list(specs) + list(DOF_ALIASES))
+                            or f"its frames are: {', '.join(sorted(specs))}",
+                        )
+                    )
+        else:
+            raise ResolveError(
+                error(
+                    "undefined-name",
+                    f"`{head}` is not defined",
+                    ref.span,
+                    did_you_mean(head, self.names()),
+                )
+            )
+        if len(rest) > allow_rest:
+            raise ResolveError(
+                error("bad-reference", f"`{ref.dotted}` has too many parts", ref.span)
+            )
+        return frame, rest
+
+    def frame_only(self, ref: A.Ref) -> ir.FrameExpr:
+        frame, rest = self.frame(ref, allow_rest=0)
+        return frame
+
+    def frame_dof(self, ref: A.Ref) -> tuple[ir.FrameExpr, str]:
+        frame, rest = self.frame(ref)
+        if not rest:
+            raise ResolveError(
+                error(
+                    "missing-dof",
+                    f"`{ref.dotted}` is a frame; name one of its DoFs",
+                    ref.span,
+                    f"for example `{ref.dotted}.z` or `{ref.dotted}.pitch`",
+                )
+            )
+        dof = rest[0]
+        if dof not in DOF_ALIASES:
+            raise ResolveError(
+                error(
+                    "unknown-dof",
+                    f"`{dof}` is not a DoF",
+                    ref.span,
+                    did_you_mean(dof, DOF_ALIASES) or "DoFs are x, y, z, roll, pitch, yaw",
+                )
+            )
+        return frame, DOF_ALIASES[dof]
+
+    def frame_axis(self, ref: A.Ref) -> tuple[ir.FrameExpr, str]:
+        frame, rest = self.frame(ref)
+        if not rest or rest[0] not in AXES:
+            raise ResolveError(
+                error(
+                    "missing-axis",
+                    f"`{ref.dotted}` must name an axis: x, y or z",
+                    ref.span,
+                    f"for example `{ref.dotted}.x`" if not rest else None,
+                )
+            )
+        return frame, rest[0]
+
+
+def moves_with_ee(f: ir.FrameExpr) -> bool:
+    """True when the frame's origin and orientation follow the end-effector target pose."""
+    if isinstance(f, ir.EEFrame):
+        return True
+    if isinstance(f, ir.FacingFrame):
+        return moves_with_ee(f.body)
+    if isinstance(f, ir.OffsetFrame):
+        return moves_with_ee(f.base)
+    return False
+
+
+def frame_name(f: ir.FrameExpr) -> str:
+    if isinstance(f, ir.EEFrame):
+        return f"{f.via}.{f.frame}" if f.via else f"ee.{f.frame}"
+    if isinstance(f, ir.WorldFrame):
+        return f"{f.role}.{f.frame}"
+    return f.name

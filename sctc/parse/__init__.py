@@ -1,0 +1,185 @@
+"""Parsing ``.sct`` text into the AST, with located, named syntax errors."""
+
+from __future__ import annotations
+
+from lark.exceptions import (
+    UnexpectedCharacters,
+    UnexpectedEOF,
+    UnexpectedInput,
+    UnexpectedToken,
+    VisitError,
+)
+from lark.indenter import DedentError
+
+from sctc.diagnostics import Diagnostic, error
+from sctc.ir import Span
+from sctc.parse import ast
+from sctc.parse.build import AstBuilder, BuildError
+from sctc.parse.errors import SYNTAX_EXAMPLES
+from sctc.parse.grammar import parser
+
+MAX_NESTING = 64  # brackets and `not`s deep; real skills use fewer than 5
+
+_TOKEN_WORDS = {
+    "_NL": "end of line",
+    "_INDENT": "an indented block",
+    "_DEDENT": "end of block",
+    "$END": "end of file",
+    "NAME": "a name",
+    "NUMBER": "a number",
+    "UNIT": "a unit",
+    "STRING": "a quoted path",
+    "CMP": "a comparison",
+    "LPAR": "`(`",
+    "RPAR": "`)`",
+    "LSQB": "`[`",
+    "RSQB": "`]`",
+    "COMMA": "`,`",
+    "COLON": "`:`",
+    "DOT": "`.`",
+    "MINUS": "`-`",
+    "PLUS": "`+`",
+    "STAR": "`*`",
+    "SLASH": "`/`",
+    "EQUAL": "`=`",
+    "__ANON_0": "`->`",
+}
+
+
+def _describe_expected(expected: set[str]) -> str:
+    words = sorted({_TOKEN_WORDS.get(e, f"`{e.lower()}`") for e in expected})
+    if len(words) > 6:
+        words = words[:6] + ["..."]
+    return ", ".join(words)
+
+
+def _nesting_check(text: str, path: str) -> Diagnostic | None:
+    depth = 0
+    line, col = 1, 0
+    for ch in text:
+        col += 1
+        if ch == "\n":
+            line, col = line + 1, 0
+        elif ch in "([":
+            depth += 1
+            if depth > MAX_NESTING:
+                return error(
+                    "nesting-too-deep",
+                    f"brackets nested more than {MAX_NESTING} deep",
+                    Span(path, line, col),
+                    "split the expression, or define a named frame or block",
+                )
+        elif ch in ")]":
+            depth = max(0, depth - 1)
+    if text.count(" not ") > 4 * MAX_NESTING:
+        return error("nesting-too-deep", "too many `not`s", Span(path, 1, 1))
+    return None
+
+
+def _syntax_error(exc: UnexpectedInput, text: str, path: str) -> Diagnostic:
+    line = getattr(exc, "line", 0) or 0
+    col = getattr(exc, "column", 0) or 0
+    if line <= 0:  # end of file
+        lines = text.splitlines() or [""]
+        line, col = len(lines), len(lines[-1]) + 1
+    span = Span(path, line, col)
+    try:
+        code = exc.match_examples(
+            parser().parse,
+            {k: v[2] for k, v in SYNTAX_EXAMPLES.items()},
+            use_accepts=True,
+        )
+    except Exception:  # noqa: BLE001 - matching is best-effort, never fatal
+        code = None
+    if code:
+        msg, hint, _ = SYNTAX_EXAMPLES[code]
+        return error(code, msg, span, hint)
+    if isinstance(exc, UnexpectedCharacters):
+        ch = text.splitlines()[line - 1][col - 1 : col] if line - 1 < len(text.splitlines()) else ""
+        return error("unexpected-character", f"unexpected character `{ch}`", span)
+    if isinstance(exc, UnexpectedEOF):
+        return error(
+            "unexpected-eof",
+            "the file ends in the middle of a statement",
+            span,
+            "close every `(` and `[`",
+        )
+    if isinstance(exc, UnexpectedToken):
+        tok = exc.token
+        got = (
+            "end of line"
+            if tok.type == "_NL"
+            else ("end of file" if tok.type == "$END" else f"`{tok}`")
+        )
+        if tok.type == "_INDENT":
+            return error(
+                "unexpected-indent",
+                "this line is indented more than the one before",
+                span,
+                "align it with the statement above",
+            )
+        if tok.type == "_DEDENT":
+            got = "end of block"
+        return error(
+            "syntax", f"unexpected {got}; expected {_describe_expected(exc.expected)}", span
+        )
+    return error("syntax", str(exc).splitlines()[0], span)
+
+
+def parse_text(text: str, path: str) -> tuple[ast.Module | None, list[Diagnostic]]:
+    """Parse ``.sct`` source; never raises on bad input."""
+    if not text.endswith("\n"):
+        text += "\n"
+    deep = _nesting_check(text, path)
+    if deep:
+        return None, [deep]
+    try:
+        tree = parser().parse(text)
+    except DedentError as exc:
+        msg = str(exc)
+        line = 0
+        # find the offending line: the first whose indentation matches no open block
+        stack = [0]
+        for i, raw in enumerate(text.splitlines(), 1):
+            s = raw.split("#", 1)[0]
+            if not s.strip():
+                continue
+            ind = len(raw) - len(raw.lstrip(" \t"))
+            if ind > stack[-1]:
+                stack.append(ind)
+            else:
+                while ind < stack[-1]:
+                    stack.pop()
+                if ind != stack[-1]:
+                    line = i
+                    break
+        return None, [
+            error(
+                "bad-dedent",
+                "this line's indentation matches no enclosing block",
+                Span(path, line or 1, 1),
+                msg.split(".")[0],
+            )
+        ]
+    except UnexpectedInput as exc:
+        return None, [_syntax_error(exc, text, path)]
+    except RecursionError:
+        return None, [
+            error("nesting-too-deep", "the file is nested too deeply to parse", Span(path, 1, 1))
+        ]
+    try:
+        module = AstBuilder(path).transform(tree)
+    except VisitError as exc:
+        orig = exc.orig_exc
+        if isinstance(orig, BuildError):
+            return None, [error(orig.code, orig.message, orig.span, orig.hint)]
+        if isinstance(orig, RecursionError):
+            return None, [
+                error("nesting-too-deep", "an expression is nested too deeply", Span(path, 1, 1))
+            ]
+        raise
+    except RecursionError:
+        return None, [
+            error("nesting-too-deep", "an expression is nested too deeply", Span(path, 1, 1))
+        ]
+    return module, []

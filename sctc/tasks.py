@@ -1,0 +1,66 @@
+"""Which skills apply to a world: the task list the wheelchair's tablet shows."""
+
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+from typing import NamedTuple
+
+from sctc import ir
+from sctc.frontend import check_file
+from sctc.objects.db import ObjectDB
+from sctc.objects.world import World
+from sctc.paths import skills_dir
+
+
+class Task(NamedTuple):
+    skill: str
+    path: str
+    binding: tuple[tuple[str, str], ...]  # (role, instance)
+    needs_in_hand: tuple[str, ...]  # instances that must be grasped first
+
+    def label(self) -> str:
+        args = ", ".join(f"{r}={i}" for r, i in self.binding)
+        out = f"{self.skill}({args})"
+        if self.needs_in_hand:
+            out += f"  [after grasping {', '.join(self.needs_in_hand)}]"
+        return out
+
+
+def bundled_skills(root: Path | None = None) -> list[Path]:
+    """Skill files shipped in ``skills/`` (library blocks in ``skills/lib`` excluded)."""
+    root = root or skills_dir()
+    out = []
+    for p in sorted(root.rglob("*")):
+        if p.suffix not in (".sct", ".yaml", ".yml") or "lib" in p.relative_to(root).parts:
+            continue
+        out.append(p)
+    return out
+
+
+def bindings(skill: ir.Skill, world: World, db: ObjectDB) -> list[Task]:
+    """Every assignment of distinct world instances to the skill's parameters."""
+    options = []
+    for p in skill.parameters:
+        options.append([i for i in world.instances if db.is_a(i.cls, p.cls)])
+    tasks = []
+    for combo in itertools.product(*options):
+        if len({i.name for i in combo}) != len(combo):
+            continue
+        need = tuple(i.name for p, i in zip(skill.parameters, combo) if p.in_hand and not i.in_hand)
+        binding = tuple((p.name, i.name) for p, i in zip(skill.parameters, combo))
+        tasks.append(Task(skill.name, skill.source_path, binding, need))
+    return tasks
+
+
+def available_tasks(
+    world: World, db: ObjectDB, skill_files: list[Path] | None = None
+) -> list[Task]:
+    out = []
+    for path in skill_files if skill_files is not None else bundled_skills():
+        res = check_file(path, db, run_lint=False)
+        if res.skill is None:
+            continue
+        out += bindings(res.skill, world, db)
+    # tasks that need nothing first come first
+    return sorted(out, key=lambda t: (bool(t.needs_in_hand), t.skill, t.binding))

@@ -1,0 +1,148 @@
+"""Safe YAML with positions: every value knows its line and column.
+
+Only YAML's core scalar types are constructed (PyYAML's SafeConstructor for str, int,
+float, bool, null); any other tag (``!!python/object``...) is an error. Aliases are
+followed with a budget, so an anchor bomb ends in a diagnostic, not in memory exhaustion.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import yaml
+from yaml.constructor import SafeConstructor
+
+from sctc.ir import Span
+
+MAX_NODES = 200_000
+MAX_DEPTH = 200
+
+_SCALAR_TAGS = {
+    "tag:yaml.org,2002:str",
+    "tag:yaml.org,2002:int",
+    "tag:yaml.org,2002:float",
+    "tag:yaml.org,2002:bool",
+    "tag:yaml.org,2002:null",
+}
+
+
+class YamlError(Exception):
+    def __init__(self, code: str, message: str, span: Span, hint: str | None = None):
+        super().__init__(message)
+        self.code, self.message, self.span, self.hint = code, message, span, hint
+
+
+@dataclass(frozen=True)
+class LV:
+    """A located YAML value: ``value`` is a scalar, a list of LV, or a dict str -> LV."""
+
+    value: object
+    span: Span
+
+    def get(self, key: str, default: object = None) -> LV | None:
+        if isinstance(self.value, dict):
+            return self.value.get(key, default)  # type: ignore[return-value]
+        return default  # type: ignore[return-value]
+
+    @property
+    def is_map(self) -> bool:
+        return isinstance(self.value, dict)
+
+    @property
+    def is_list(self) -> bool:
+        return isinstance(self.value, list)
+
+    def plain(self) -> object:
+        if isinstance(self.value, dict):
+            return {k: v.plain() for k, v in self.value.items()}
+        if isinstance(self.value, list):
+            return [v.plain() for v in self.value]
+        return self.value
+
+
+class _Builder:
+    def __init__(self, path: str):
+        self.path = path
+        self.count = 0
+        self.constructor = SafeConstructor()
+
+    def span(self, node: yaml.Node) -> Span:
+        m, e = node.start_mark, node.end_mark
+        return Span(self.path, m.line + 1, m.column + 1, e.line + 1, e.column + 1)
+
+    def build(self, node: yaml.Node, depth: int = 0) -> LV:
+        self.count += 1
+        if self.count > MAX_NODES:
+            raise YamlError(
+                "yaml-too-large",
+                f"the YAML expands to more than {MAX_NODES} values (an alias bomb?)",
+                self.span(node),
+                "do not nest aliases",
+            )
+        if depth > MAX_DEPTH:
+            raise YamlError(
+                "nesting-too-deep", f"YAML nested more than {MAX_DEPTH} deep", self.span(node)
+            )
+        if isinstance(node, yaml.ScalarNode):
+            if node.tag not in _SCALAR_TAGS:
+                raise YamlError(
+                    "yaml-tag",
+                    f"YAML tag `{node.tag}` is not allowed in a skill",
+                    self.span(node),
+                    "skills hold plain data: numbers, strings, lists",
+                )
+            ctor = SafeConstructor.yaml_constructors[node.tag]
+            try:
+                value = ctor(self.constructor, node)
+            except (ValueError, yaml.YAMLError) as exc:
+                raise YamlError("yaml-value", f"bad value: {exc}", self.span(node)) from None
+            return LV(value, self.span(node))
+        if isinstance(node, yaml.SequenceNode):
+            if node.tag not in ("tag:yaml.org,2002:seq",):
+                raise YamlError(
+                    "yaml-tag", f"YAML tag `{node.tag}` is not allowed in a skill", self.span(node)
+                )
+            return LV([self.build(n, depth + 1) for n in node.value], self.span(node))
+        if isinstance(node, yaml.MappingNode):
+            if node.tag not in ("tag:yaml.org,2002:map",):
+                raise YamlError(
+                    "yaml-tag", f"YAML tag `{node.tag}` is not allowed in a skill", self.span(node)
+                )
+            out: dict[str, LV] = {}
+            for k, v in node.value:
+                if not isinstance(k, yaml.ScalarNode) or k.tag == "tag:yaml.org,2002:merge":
+                    raise YamlError(
+                        "yaml-key", "keys must be plain names (no merge keys)", self.span(k)
+                    )
+                key = str(self.build(k, depth + 1).value)
+                if key in out:
+                    raise YamlError("duplicate-key", f"key `{key}` appears twice", self.span(k))
+                out[key] = self.build(v, depth + 1)
+            return LV(out, self.span(node))
+        raise YamlError("yaml-node", "unsupported YAML node", self.span(node))
+
+
+def load_located(text: str, path: str) -> LV | None:
+    """Parse YAML text into located values; raises YamlError with a position."""
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
+        raise YamlError(
+            "yaml-syntax", f"not valid YAML: {exc.problem or exc.context}", Span(path, line, col)
+        ) from None
+    except yaml.YAMLError as exc:
+        raise YamlError("yaml-syntax", f"not valid YAML: {exc}", Span(path, 1, 1)) from None
+    except RecursionError:
+        raise YamlError(
+            "nesting-too-deep", "the YAML is nested too deeply", Span(path, 1, 1)
+        ) from None
+    if node is None:
+        return None
+    try:
+        return _Builder(path).build(node)
+    except RecursionError:
+        raise YamlError(
+            "nesting-too-deep", "the YAML is nested too deeply", Span(path, 1, 1)
+        ) from None
