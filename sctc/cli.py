@@ -46,6 +46,10 @@ def cmd_compile(args) -> int:
         return code
     for f, res in results:
         sk = res.skill
+        if sk is None:
+            if args.format != "json":
+                print(f"{f}: ok: library, {len(res.program.root.blocks)} blocks")
+            continue
         n_c = sum(len(p.constraints) for p in sk.phases)
         n_t = sum(len(p.transitions) for p in sk.phases)
         if args.output:

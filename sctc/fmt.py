@@ -140,6 +140,7 @@ class _Writer:
     def __init__(self, text: str | None):
         self.lines: list[str] = []
         self.comments = _comments(text) if text else {}
+        self.src = text.splitlines() if text else []
         self.done: set[int] = set()
 
     def blank(self) -> None:
@@ -154,6 +155,8 @@ class _Writer:
                 if n < line and alone and n not in self.done:
                     self.lines.append(INDENT * depth + c)
                     self.done.add(n)
+                    if n < len(self.src) and not self.src[n].strip() and n + 1 < line:
+                        self.blank()
             last = max(line, (getattr(span, "end_line", 0) or 0) - 1)
             trailing = [
                 self.comments[n][0]

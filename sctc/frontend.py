@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from sctc import ir
-from sctc.analyze.lint import lint
+from sctc.analyze.lint import check_block_names, lint
 from sctc.analyze.program import Program, load_program
 from sctc.diagnostics import Diagnostic, error, sort_key
 from sctc.lower.skill import lower_skill
@@ -23,7 +23,21 @@ class CheckResult(NamedTuple):
 
     @property
     def ok(self) -> bool:
-        return self.skill is not None and not any(d.is_error for d in self.diagnostics)
+        """No errors (a library file, holding blocks only, has no skill and can be ok)."""
+        if any(d.is_error for d in self.diagnostics):
+            return False
+        return self.skill is not None or bool(self.program and self.program.root.blocks)
+
+
+def _raw_sources(path: str | Path) -> dict[str, str]:
+    """The file's text for showing the caret line, even when it could not be decoded."""
+    try:
+        p = Path(path)
+        if p.is_file() and p.stat().st_size <= 2_000_000:
+            return {str(p): p.read_bytes().decode("utf-8", errors="replace")}
+    except OSError:
+        pass
+    return {}
 
 
 def _dedupe(diags: list[Diagnostic]) -> list[Diagnostic]:
@@ -47,10 +61,12 @@ def check_file(
     db = db or load_db()
     program, diags = load_program(path, extra_roots)
     if program is None:
-        return CheckResult(None, _dedupe(diags), {}, None)
+        return CheckResult(None, _dedupe(diags), _raw_sources(path), None)
     sources = program.source_map
     root = program.root
     if not root.skills:
+        if root.blocks and run_lint:
+            diags += check_block_names(root)
         if not root.blocks and not any(d.is_error for d in diags):
             diags.append(
                 error(

@@ -8,6 +8,7 @@ object:
   doc: Anything the robot can perceive.
   frames:
     origin: {}
+    grasp: {}
     tip: {}
     tip_goal: {facing: {body: tip, toward: [goal, opening]}}
 
@@ -63,13 +64,22 @@ drawer:
 
 door:
   is: handle
-  doc: A hinged door; origin on the hinge axis at floor level, x across the leaf, z up.
+  doc: A hinged door leaf; origin on the hinge axis at floor level, x across the leaf, y out of the
+    leaf towards the side it opens from, z up. It turns with the leaf.
   properties: {width_m: 0.86, height_m: 2.0}
   frames:
     hinge: {}
-    handle: {xyz: [0.78, -0.06, 1.0]}
-    grasp: {xyz: [0.78, -0.06, 1.0]}
-    passage: {xyz: [0.43, 0.5, 0]}
+    handle: {xyz: [0.78, 0.06, 1.0]}
+    grasp: {xyz: [0.78, 0.06, 1.0]}
+
+doorway:
+  is: object
+  doc: The opening a door closes; origin on the hinge side at floor level, x across the opening,
+    y towards the approach side, z up. It does not move.
+  properties: {width_m: 0.86}
+  frames:
+    passage: {xyz: [0.43, 0, 0]}
+    beyond: {xyz: [0.43, -1.0, 0]}
 
 wheelchair:
   doc: EDAN's power wheelchair; origin at floor level in the chair's centre, x forward, z up.

@@ -164,3 +164,57 @@ def lint(skill: ir.Skill, module: A.Module, used_blocks: set[str]) -> list[Diagn
         check_channels(skill),
     )
     return [d for c in checks for d in c]
+
+
+_DOF_WORDS = {"position", "orientation", "all", "rpy", "roll", "pitch", "yaw"}
+_KNOWN_HEADS = {"ee", "wheelchair", "world", "time_in_phase", "inf", "trigger", "x", "y", "z"}
+
+
+def check_block_names(module: A.Module) -> list[Diagnostic]:
+    """In a library file, every name a block uses is one of its parameters or built in."""
+    import dataclasses
+
+    from sctc.diagnostics import did_you_mean
+
+    out: list[Diagnostic] = []
+    blocks = {b.name for b in module.blocks}
+    for b in module.blocks:
+        params = {p.name for p in b.params}
+
+        def walk(node, b=b, params=params) -> None:
+            if isinstance(node, A.Ref):
+                head = node.parts[0]
+                channel = head.startswith("x") and head[1:].isdigit()
+                dofs = len(node.parts) == 1 and (set(head) <= set("xyz") or head in _DOF_WORDS)
+                if head not in params and head not in _KNOWN_HEADS and not channel and not dofs:
+                    out.append(
+                        error(
+                            "undefined-name",
+                            f"block `{b.name}` uses `{head}`, which is not one of its parameters",
+                            node.span,
+                            did_you_mean(head, params)
+                            or f"add a parameter: `block {b.name}(..., {head}: frame)`",
+                        )
+                    )
+                return
+            if isinstance(node, A.UseStmt) and node.name not in blocks:
+                out.append(
+                    warning(
+                        "undefined-block",
+                        f"block `{node.name}` is not defined in "
+                        "this file; make sure the skill imports it",
+                        node.span,
+                    )
+                )
+            if isinstance(node, tuple):
+                for x in node:
+                    walk(x)
+            elif dataclasses.is_dataclass(node) and not isinstance(node, type):
+                for f in dataclasses.fields(node):
+                    if f.name == "key" or f.name == "span":
+                        continue
+                    walk(getattr(node, f.name))
+
+        for s in b.body:
+            walk(s)
+    return out

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 from sctc.diagnostics import Diagnostic, did_you_mean, error
@@ -64,17 +65,21 @@ def resolve_import(
         return None, error("import-kind", f"import `{spec}` is not a .sct or .yaml file", span)
     allowed = roots + (importer.parent.resolve(),)
     candidates = [importer.parent / spec] + [r / spec for r in roots]
+    outside = 0
     for c in candidates:
         rc = c.resolve()
+        if not _inside(rc, allowed):
+            outside += 1
+            continue
         if rc.is_file():
-            if not _inside(rc, allowed):
-                return None, error(
-                    "import-outside-path",
-                    f"import `{spec}` resolves outside the skill search path",
-                    span,
-                    "keep library files under skills/ or a folder in $SCTC_PATH",
-                )
             return rc, None
+    if outside == len(candidates):
+        return None, error(
+            "import-outside-path",
+            f"import `{spec}` resolves outside the skill search path",
+            span,
+            "keep library files under skills/ or a folder in $SCTC_PATH",
+        )
     names = []
     for r in roots:
         names += [str(p.relative_to(r)) for p in r.rglob("*.sct")]
@@ -86,18 +91,26 @@ def resolve_import(
     )
 
 
+@lru_cache(maxsize=256)
+def _parse_cached(text: str, path: str, yaml_kind: bool) -> tuple[A.Module | None, tuple]:
+    """Parsing is a pure function of (text, path): library files are parsed once a process."""
+    if yaml_kind:
+        from sctc.yamlskill import parse_yaml_text
+
+        module, d = parse_yaml_text(text, path)
+    else:
+        module, d = parse_text(text, path)
+    return module, tuple(d)
+
+
 def load_module(path: Path) -> tuple[A.Module | None, str | None, list[Diagnostic]]:
     """Read and parse one file (.sct or the paper's YAML)."""
+    path = Path(path)
     src, diags = read(path)
     if src is None:
         return None, None, diags
-    if path.suffix in (".yaml", ".yml"):
-        from sctc.yamlskill import parse_yaml_text
-
-        module, d = parse_yaml_text(src.text, src.path)
-    else:
-        module, d = parse_text(src.text, src.path)
-    return module, src.text, diags + d
+    module, d = _parse_cached(src.text, src.path, path.suffix in (".yaml", ".yml"))
+    return module, src.text, diags + list(d)
 
 
 def load_program(

@@ -856,7 +856,7 @@ class SkillLowerer:
                                     f"unknown stiffness `{key}`",
                                     s.span,
                                     "use translation, rotation, x, y, z, roll, pitch, yaw "
-                                "or nullspace",
+                                    "or nullspace",
                                 )
                             )
                         if v < 0:

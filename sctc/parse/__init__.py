@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 from lark.exceptions import (
     UnexpectedCharacters,
     UnexpectedEOF,
@@ -76,6 +78,51 @@ def _nesting_check(text: str, path: str) -> Diagnostic | None:
     return None
 
 
+@lru_cache(maxsize=1)
+def _example_states() -> tuple[tuple[str, int, frozenset, str], ...]:
+    """(code, LALR state, accepted tokens, token type) of every example in the table."""
+    out = []
+    for code, (_, _, examples) in SYNTAX_EXAMPLES.items():
+        for text in examples:
+            try:
+                parser().parse(text)
+            except UnexpectedInput as ut:
+                st = getattr(ut, "state", None)
+                if st is not None:
+                    tok = getattr(ut, "token", None)
+                    out.append(
+                        (
+                            code,
+                            st.position,
+                            frozenset(getattr(ut, "accepts", None) or ()),
+                            getattr(tok, "type", ""),
+                        )
+                    )
+    return tuple(out)
+
+
+def _match_example(exc: UnexpectedInput) -> str | None:
+    """Name the error by the examples that fail in the same parser state.
+
+    Like Lark's ``match_examples``, but comparing only the LALR state (not the stack depth),
+    so that the text before the error (comments, other phases) does not matter.
+    """
+    st = getattr(exc, "state", None)
+    if st is None:
+        return None
+    accepts = frozenset(getattr(exc, "accepts", None) or ())
+    tok = getattr(getattr(exc, "token", None), "type", "")
+    same = [
+        (code, t)
+        for code, position, acc, t in _example_states()
+        if position == st.position and (not acc or not accepts or acc == accepts)
+    ]
+    for code, t in same:
+        if t == tok:
+            return code
+    return same[0][0] if same else None
+
+
 def _syntax_error(exc: UnexpectedInput, text: str, path: str) -> Diagnostic:
     line = getattr(exc, "line", 0) or 0
     col = getattr(exc, "column", 0) or 0
@@ -83,14 +130,7 @@ def _syntax_error(exc: UnexpectedInput, text: str, path: str) -> Diagnostic:
         lines = text.splitlines() or [""]
         line, col = len(lines), len(lines[-1]) + 1
     span = Span(path, line, col)
-    try:
-        code = exc.match_examples(
-            parser().parse,
-            {k: v[2] for k, v in SYNTAX_EXAMPLES.items()},
-            use_accepts=True,
-        )
-    except Exception:  # noqa: BLE001 - matching is best-effort, never fatal
-        code = None
+    code = _match_example(exc)
     if code:
         msg, hint, _ = SYNTAX_EXAMPLES[code]
         return error(code, msg, span, hint)

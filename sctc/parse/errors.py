@@ -111,4 +111,15 @@ SYNTAX_EXAMPLES: dict[str, tuple[str, str, list[str]]] = {
             _HEAD + "    constrain distance(ee, a.tip < 2 cm\n",
         ],
     ),
+    "unknown-unit": (
+        "this is not a unit: units are m, cm, mm, rad, deg, s, ms, N, kg and their products "
+        "(N*m/rad, m/s)",
+        "write for example `10 cm` or `5 deg`",
+        [
+            _HEAD + "    constrain ee.z <= 4 inches\n",
+            _HEAD + "    constrain ee.z in [1 m, 4 ft]\n",
+            _HEAD + "    -> q when time_in_phase > 2 sec\n",
+            _HEAD + "    safety force > 20 newton\n",
+        ],
+    ),
 }

@@ -20,15 +20,19 @@ class ExportError(ValueError):
     pass
 
 
-def _si(e: A.Expr) -> float | str:
-    """A constant in SI units, or the expression's text when it is not a plain number."""
+def _si(e: A.Expr, default_unit: str | None = None) -> float | str:
+    """A constant in SI units, or the expression's text when it is not a plain number.
+
+    ``default_unit`` is the unit written after a list, for items that have none.
+    """
     neg = 1.0
     if isinstance(e, A.UnOp) and isinstance(e.arg, (A.Num, A.Ref)):
         neg, e = (-1.0 if e.op == "-" else 1.0), e.arg
     if isinstance(e, A.Ref) and e.parts == ("inf",):
         return "-inf" if neg < 0 else "inf"
     if isinstance(e, A.Num):
-        scale = U.parse_unit(e.unit)[0] if e.unit else 1.0
+        unit = e.unit or default_unit
+        scale = U.parse_unit(unit)[0] if unit else 1.0
         v = neg * e.value * scale
         return int(v) if v == int(v) and abs(v) < 1e15 else v
     return fmt.expr(e if neg > 0 else A.UnOp("-", e, e.span))
@@ -161,24 +165,14 @@ def _controller(stmts: list[A.Stmt]) -> dict:
         elif isinstance(s, A.SafetyStmt):
             out["safety_force"] = _si(s.force)
         elif isinstance(s, A.ElbowStmt):
-            out["elbow"] = [
-                _si(A.Num(x.value, x.unit or s.joints.unit, x.span))
-                if isinstance(x, A.Num)
-                else _si(x)
-                for x in s.joints.items
-            ]
+            out["elbow"] = [_si(x, s.joints.unit) for x in s.joints.items]
             if s.stiffness is not None:
                 out["nullspace_stiffness"] = _si(s.stiffness)
         elif isinstance(s, A.FollowStmt):
 
             def vec(v: A.Expr) -> list:
                 assert isinstance(v, A.Vec)
-                return [
-                    _si(A.Num(x.value, x.unit or v.unit, x.span))
-                    if isinstance(x, A.Num)
-                    else _si(x)
-                    for x in v.items
-                ]
+                return [_si(x, v.unit) for x in v.items]
 
             out["follow"] = {"lo": vec(s.lo), "hi": vec(s.hi), "hold_heading": s.hold_heading}
         elif isinstance(s, A.HandStmt):
@@ -269,19 +263,9 @@ def to_dict(m: A.Module) -> dict:
             if f.facing is not None:
                 fd["facing"] = list(f.facing.parts)
             if f.offset is not None:
-                fd["offset"] = [
-                    _si(A.Num(x.value, x.unit or f.offset.unit, x.span))
-                    if isinstance(x, A.Num)
-                    else _si(x)
-                    for x in f.offset.items
-                ]
+                fd["offset"] = [_si(x, f.offset.unit) for x in f.offset.items]
             if f.rotated is not None:
-                fd["rotated"] = [
-                    _si(A.Num(x.value, x.unit or f.rotated.unit, x.span))
-                    if isinstance(x, A.Num)
-                    else _si(x)
-                    for x in f.rotated.items
-                ]
+                fd["rotated"] = [_si(x, f.rotated.unit) for x in f.rotated.items]
             frames[f.name] = fd
         d["frames"] = frames
     ctrl = _controller(list(sk.defaults))

@@ -190,7 +190,7 @@ class Importer:
                 _fail(
                     "yaml-key",
                     f"unknown key `{k}` in an input mapping",
-                    entry.value[k].span,
+                    entry.key_span(k),
                     did_you_mean(k, ["frame", "mapping", "scaling", "auxiliary_functions"]),
                 )
             frame = _frame_ref(self._need(entry, "frame"))
@@ -562,7 +562,7 @@ class Importer:
                 _fail(
                     "yaml-key",
                     f"unknown controller setting `{k}`",
-                    x.span,
+                    v.key_span(k),
                     did_you_mean(k, known) or "settings: " + ", ".join(sorted(known)),
                 )
             if k == "stiffness":
@@ -638,7 +638,7 @@ class Importer:
             _fail(
                 "yaml-key",
                 f"unknown key `{k}` in state `{name}`",
-                st.value[k].span,
+                st.key_span(k),
                 did_you_mean(k, STATE_KEYS),
             )
         flags = []
@@ -703,7 +703,7 @@ class Importer:
             _fail(
                 "yaml-key",
                 f"unknown top-level key `{k}`",
-                d[k].span,
+                root.key_span(k),
                 did_you_mean(k, SKILL_KEYS | LISTING_KEYS)
                 or "a skill has: skill, parameters, interface, frames, states",
             )

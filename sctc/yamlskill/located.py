@@ -38,6 +38,13 @@ class LV:
 
     value: object
     span: Span
+    keys: tuple[tuple[str, Span], ...] = ()  # for mappings: where each key is written
+
+    def key_span(self, key: str) -> Span:
+        for k, s in self.keys:
+            if k == key:
+                return s
+        return self.span
 
     def get(self, key: str, default: object = None) -> LV | None:
         if isinstance(self.value, dict):
@@ -109,6 +116,7 @@ class _Builder:
                     "yaml-tag", f"YAML tag `{node.tag}` is not allowed in a skill", self.span(node)
                 )
             out: dict[str, LV] = {}
+            keys: list[tuple[str, Span]] = []
             for k, v in node.value:
                 if not isinstance(k, yaml.ScalarNode) or k.tag == "tag:yaml.org,2002:merge":
                     raise YamlError(
@@ -118,7 +126,8 @@ class _Builder:
                 if key in out:
                     raise YamlError("duplicate-key", f"key `{key}` appears twice", self.span(k))
                 out[key] = self.build(v, depth + 1)
-            return LV(out, self.span(node))
+                keys.append((key, self.span(k)))
+            return LV(out, self.span(node), tuple(keys))
         raise YamlError("yaml-node", "unsupported YAML node", self.span(node))
 
 
