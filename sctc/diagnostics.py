@@ -78,8 +78,11 @@ def render_text(diags: Sequence[Diagnostic], sources: dict[str, str] | None = No
                 else:
                     col = s.column
                 width = 1
+                rest = max(1, len(src.rstrip()) - col + 1)
                 if s.end_line == s.line and s.end_column > s.column:
-                    width = min(s.end_column - s.column, max(1, len(src) - col + 1))
+                    width = min(s.end_column - s.column, rest)
+                elif s.end_line > s.line:
+                    width = rest  # the statement runs to the end of the line (or beyond)
                 out.append(f"    {src}")
                 out.append("    " + " " * max(0, col - 1) + "^" * max(1, width))
         if d.hint:
