@@ -186,6 +186,37 @@ def cmd_tasks(args) -> int:
     return 0
 
 
+def cmd_viz(args) -> int:
+    from sctc.frontend import check_file
+    from sctc.viz import GraphvizMissing, build_graph, to_dot, to_html, to_mermaid, to_svg
+
+    res = check_file(args.file)
+    if res.skill is None:
+        _print_diags(res.diagnostics, res.sources, "text")
+        if res.ok:
+            print(f"{args.file}: a library file has no skill to draw", file=sys.stderr)
+        return 1
+    g = build_graph(res.skill)
+    try:
+        if args.format == "dot":
+            out = to_dot(g)
+        elif args.format == "mermaid":
+            out = to_mermaid(g)
+        elif args.format == "svg":
+            out = to_svg(g)
+        else:
+            out = to_html(g, res.sources.get(str(args.file), ""), str(args.file))
+    except GraphvizMissing as exc:
+        print(f"sctc viz: {exc}", file=sys.stderr)
+        return 1
+    if args.output:
+        Path(args.output).write_text(out, encoding="utf-8")
+        print(f"{args.file} -> {args.output}")
+    else:
+        sys.stdout.write(out)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="sctc", description="Shared Control Template compiler")
     p.add_argument("--version", action="version", version=f"sctc {__version__}")
@@ -232,6 +263,12 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("scene", metavar="WORLD", help="a world file, or kitchen, drawer, door")
     c.add_argument("--format", choices=("text", "json"), default="text")
     c.set_defaults(fn=cmd_tasks)
+
+    c = sub.add_parser("viz", help="draw a skill's phases and transitions")
+    c.add_argument("file", metavar="SKILL")
+    c.add_argument("--format", choices=("dot", "svg", "mermaid", "html"), default="html")
+    c.add_argument("-o", "--output", metavar="FILE")
+    c.set_defaults(fn=cmd_viz)
 
     _register_optional(sub)
     return p
