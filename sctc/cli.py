@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from sctc import __version__
-from sctc.diagnostics import Diagnostic, render_json, render_text, summary
+from sctc.diagnostics import Diagnostic, render_json, render_sarif, render_text, summary
 
 
 def _print_diags(
@@ -16,6 +16,8 @@ def _print_diags(
 ) -> None:
     if fmt == "json":
         print(render_json(diags), file=sys.stdout)
+    elif fmt == "sarif":
+        print(render_sarif(diags, __version__), file=sys.stdout)
     elif diags:
         print(render_text(diags, sources), file=stream)
 
@@ -41,13 +43,13 @@ def _check(args, run_lint: bool) -> tuple[int, list]:
 def cmd_compile(args) -> int:
     code, results = _check(args, run_lint=False)
     if code:
-        if args.format != "json":
+        if args.format == "text":
             print(summary([d for _, r in results for d in r.diagnostics]), file=sys.stderr)
         return code
     for f, res in results:
         sk = res.skill
         if sk is None:
-            if args.format != "json":
+            if args.format == "text":
                 print(f"{f}: ok: library, {len(res.program.root.blocks)} blocks")
             continue
         n_c = sum(len(p.constraints) for p in sk.phases)
@@ -66,9 +68,9 @@ def cmd_compile(args) -> int:
             if len(results) > 1:
                 out = out / (Path(f).stem + ".sctc")
             artifact.write_artifact(sk, out, codegen=args.codegen)
-            if args.format != "json":
+            if args.format == "text":
                 print(f"{f}: wrote {out}")
-        elif args.format != "json":
+        elif args.format == "text":
             print(
                 f"{f}: ok: skill {sk.name}, {len(sk.phases)} phases, {n_c} constraints, "
                 f"{n_t} transitions"
@@ -78,7 +80,7 @@ def cmd_compile(args) -> int:
 
 def cmd_lint(args) -> int:
     code, results = _check(args, run_lint=True)
-    if args.format != "json":
+    if args.format == "text":
         diags = [d for _, r in results for d in r.diagnostics]
         print(
             summary(diags) if diags else f"{len(results)} file(s): no issues found",
@@ -225,7 +227,7 @@ def build_parser() -> argparse.ArgumentParser:
     def files_cmd(name: str, help_: str):
         c = sub.add_parser(name, help=help_)
         c.add_argument("files", nargs="+", metavar="SKILL", help=".sct or .yaml skill files")
-        c.add_argument("--format", choices=("text", "json"), default="text")
+        c.add_argument("--format", choices=("text", "json", "sarif"), default="text")
         c.add_argument(
             "--path",
             action="append",

@@ -100,6 +100,66 @@ def render_json(diags: Sequence[Diagnostic]) -> str:
     return json.dumps({"diagnostics": items}, indent=2)
 
 
+def render_sarif(diags: Sequence[Diagnostic], tool_version: str = "") -> str:
+    """SARIF 2.1.0, the format code-scanning tools read."""
+    rules: dict[str, dict] = {}
+    results = []
+    for d in diags:
+        rules.setdefault(
+            d.code,
+            {
+                "id": d.code,
+                "name": d.code,
+                "shortDescription": {"text": d.code.replace("-", " ")},
+                "defaultConfiguration": {"level": _sarif_level(d.severity)},
+            },
+        )
+        text = d.message + (f" (hint: {d.hint})" if d.hint else "")
+        res: dict = {"ruleId": d.code, "level": _sarif_level(d.severity), "message": {"text": text}}
+        if d.span is not None:
+            region: dict = {}
+            if d.span.line > 0:
+                region = {"startLine": d.span.line, "startColumn": max(1, d.span.column)}
+                if d.span.end_line >= d.span.line and d.span.end_line > 0:
+                    region["endLine"] = d.span.end_line
+            loc: dict = {"artifactLocation": {"uri": _uri(d.span.path)}}
+            if region:
+                loc["region"] = region
+            res["locations"] = [{"physicalLocation": loc}]
+        results.append(res)
+    sarif = {
+        "$schema": "https://json.schemastore.org/sarif-2.1.0.json",
+        "version": "2.1.0",
+        "runs": [
+            {
+                "tool": {
+                    "driver": {
+                        "name": "sctc",
+                        "version": tool_version,
+                        "informationUri": "https://pypi.org/project/sctc/",
+                        "rules": list(rules.values()),
+                    }
+                },
+                "results": results,
+            }
+        ],
+    }
+    return json.dumps(sarif, indent=2)
+
+
+def _sarif_level(severity: str) -> str:
+    return {"error": "error", "warning": "warning"}.get(severity, "note")
+
+
+def _uri(path: str) -> str:
+    from pathlib import Path
+
+    try:
+        return Path(path).resolve().relative_to(Path.cwd()).as_posix()
+    except ValueError:
+        return Path(path).resolve().as_uri()
+
+
 def summary(diags: Sequence[Diagnostic]) -> str:
     n_err = sum(1 for d in diags if d.severity == ERROR)
     n_warn = sum(1 for d in diags if d.severity == WARNING)

@@ -336,6 +336,12 @@ class Mapping:
     components: tuple[MapTerm | None, ...]
     scaling: tuple[float, ...] = (1.0,) * 6
     span: Span | None = None
+    component_spans: tuple[Span | None, ...] = ()  # where each DoF's `map` is written
+
+    def span_of(self, index: int) -> Span | None:
+        if index < len(self.component_spans) and self.component_spans[index] is not None:
+            return self.component_spans[index]
+        return self.span
 
 
 @dataclass(frozen=True)

@@ -434,13 +434,17 @@ class SkillLowerer:
             last = mappings[-1]
             comps = list(last.components)
             scal = list(last.scaling)
-            comps[idx], scal[idx] = term, k
-            mappings[-1] = dataclasses.replace(last, components=tuple(comps), scaling=tuple(scal))
+            spans = list(last.component_spans or (None,) * 6)
+            comps[idx], scal[idx], spans[idx] = term, k, s.span
+            mappings[-1] = dataclasses.replace(
+                last, components=tuple(comps), scaling=tuple(scal), component_spans=tuple(spans)
+            )
             return
         comps = [None] * 6
         scal = [0.0] * 6
-        comps[idx], scal[idx] = term, k
-        mappings.append(ir.Mapping(frame, tuple(comps), tuple(scal), s.span))
+        spans = [None] * 6
+        comps[idx], scal[idx], spans[idx] = term, k, s.span
+        mappings.append(ir.Mapping(frame, tuple(comps), tuple(scal), s.span, tuple(spans)))
 
     # ------------------------------------------------------------------ constraints
     def _softness(self, spec: A.SoftSpec | None) -> ir.Softness:

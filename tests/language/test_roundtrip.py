@@ -31,6 +31,8 @@ def normalized(x):
     """IR without names, spans, paths and hashes: what the skill means."""
     if isinstance(x, tuple):
         return tuple(normalized(v) for v in x)
+    if isinstance(x, ir.Span):
+        return None
     if dataclasses.is_dataclass(x) and not isinstance(x, type):
         out = []
         for f in dataclasses.fields(x):
