@@ -1,0 +1,161 @@
+"""`sctc bench`: the numbers the issues set targets for, measured in one process.
+
+* ``skills.<name>``: ``parse_ms`` (read, parse, resolve imports, lower and lint, cold:
+  nothing cached), ``lines``, and from the runtime ``compile_ms``, ``load_ms``,
+  ``step_us {p50, p99}``, ``baseline_step_us``, ``max_violation``,
+  ``baseline_max_violation``.
+* ``frontend``: ``parse_ms`` of the 200-line benchmark skill (target ≤ 100 ms).
+* ``controller``: ``step_us`` of interpolator + impedance + whole-body law.
+* ``scenes.<kitchen|drawer|door>``: ``realtime_factor`` with the controller in the loop.
+"""
+
+from __future__ import annotations
+
+import statistics
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+from sctc.analyze.program import _parse_cached
+from sctc.frontend import check_file
+from sctc.paths import skills_dir
+
+LONG_SKILL = "long_skill.sct"
+
+
+def cold_parse_ms(path: Path, repeat: int = 15) -> float:
+    """Median time [ms] to check a file with every cache cleared (the grammar excepted)."""
+    check_file(path)  # build the Lark parser once: a process cost, not a per-file one
+    ts = []
+    for _ in range(repeat):
+        _parse_cached.cache_clear()
+        t0 = time.perf_counter()
+        res = check_file(path)
+        ts.append((time.perf_counter() - t0) * 1e3)
+        assert res.ok, res.diagnostics
+    return statistics.median(ts)
+
+
+def frontend_bench(repeat: int = 15) -> dict:
+    path = _long_skill()
+    return {
+        "file": path.name,
+        "lines": len(path.read_text().splitlines()),
+        "parse_ms": cold_parse_ms(path, repeat),
+    }
+
+
+def _long_skill() -> Path:
+    here = Path(__file__).resolve().parents[1] / "tests" / "fixtures" / "valid" / LONG_SKILL
+    return here if here.exists() else skills_dir() / "pour_water.sct"
+
+
+def bundled() -> list[Path]:
+    return sorted(p for p in skills_dir().glob("*.sct"))
+
+
+def skills_bench(quick: bool = False, progress: Callable[[str], None] | None = None) -> dict:
+    out: dict = {}
+    try:
+        from sctc.bench_runtime import bench_skill
+    except ImportError:  # the runtime is not installed: front-end numbers only
+        bench_skill = None
+    for path in bundled():
+        if progress:
+            progress(f"skills.{path.stem}")
+        entry: dict = {
+            "lines": len(path.read_text().splitlines()),
+            "parse_ms": cold_parse_ms(path, 5 if quick else 15),
+        }
+        res = check_file(path)
+        if bench_skill is not None and res.skill is not None:
+            try:
+                entry.update(bench_skill(res.skill, n_steps=600 if quick else 8000))
+            except Exception as exc:  # noqa: BLE001 - a bench failure is reported, not fatal
+                entry["error"] = f"{type(exc).__name__}: {exc}"
+        out[path.stem] = entry
+    return out
+
+
+def controller_section(quick: bool = False) -> dict | None:
+    try:
+        from sctc.control.bench import controller_bench
+    except ImportError:
+        return None
+    return controller_bench(2000 if quick else 20000)
+
+
+def scenes_section(quick: bool = False, progress=None) -> dict | None:
+    try:
+        from sctc.sim.bench import scene_bench
+    except ImportError:
+        return None
+    out = {}
+    for name in ("kitchen", "drawer", "door"):
+        if progress:
+            progress(f"scenes.{name}")
+        try:
+            out[name] = scene_bench(name, 1.0 if quick else 10.0)
+        except Exception as exc:  # noqa: BLE001
+            out[name] = {"error": f"{type(exc).__name__}: {exc}"}
+    return out
+
+
+def run_bench(
+    quick: bool = False,
+    sections: tuple[str, ...] = ("frontend", "skills", "controller", "scenes"),
+    progress: Callable[[str], None] | None = None,
+) -> dict:
+    result: dict = {}
+    if "frontend" in sections:
+        if progress:
+            progress("frontend")
+        result["frontend"] = frontend_bench(5 if quick else 15)
+    if "skills" in sections:
+        result["skills"] = skills_bench(quick, progress)
+    if "controller" in sections:
+        if progress:
+            progress("controller")
+        c = controller_section(quick)
+        if c is not None:
+            result["controller"] = c
+    if "scenes" in sections:
+        s = scenes_section(quick, progress)
+        if s is not None:
+            result["scenes"] = s
+    result["machine"] = {"python": sys.version.split()[0], "quick": quick}
+    return result
+
+
+def format_table(result: dict) -> str:
+    lines = []
+    fe = result.get("frontend")
+    if fe:
+        lines.append(
+            f"frontend  {fe['file']} ({fe['lines']} lines): parse {fe['parse_ms']:.1f} ms "
+            "(target ≤ 100)"
+        )
+    for name, e in result.get("skills", {}).items():
+        s = f"skills.{name:14s} {e['lines']:4d} lines  parse {e['parse_ms']:6.1f} ms"
+        if "step_us" in e:
+            s += (
+                f"  compile {e['compile_ms']:6.1f} ms  load {e['load_ms']:5.1f} ms  "
+                f"step p50 {e['step_us']['p50']:6.1f} us p99 {e['step_us']['p99']:6.1f} us  "
+                f"baseline p50 {e['baseline_step_us']['p50']:6.1f} us  "
+                f"violation {e['max_violation']:.1e} (baseline {e['baseline_max_violation']:.1e})"
+            )
+        if "error" in e:
+            s += f"  error: {e['error']}"
+        lines.append(s)
+    c = result.get("controller")
+    if c:
+        lines.append(
+            f"controller step p50 {c['step_us']['p50']:.1f} us p99 {c['step_us']['p99']:.1f} us"
+        )
+    for name, e in (result.get("scenes") or {}).items():
+        if "realtime_factor" in e:
+            lines.append(f"scenes.{name:8s} {e['realtime_factor']:.1f}x real time")
+        else:
+            lines.append(f"scenes.{name:8s} {e}")
+    return "\n".join(lines)

@@ -1,0 +1,47 @@
+"""`sctc bench --quick`: every section runs and reports its keys (speed targets are checked
+by `sctc bench` itself, not by timed unit tests)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+
+def test_bench_quick_frontend_and_skills():
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "sctc.cli",
+            "bench",
+            "--quick",
+            "--json",
+            "--only",
+            "frontend,skills",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    fe = data["frontend"]
+    assert fe["lines"] >= 190 and fe["parse_ms"] > 0
+    skills = data["skills"]
+    assert {"pour_water", "open_drawer", "open_door", "grasp_object"} <= set(skills)
+    for name, e in skills.items():
+        assert "error" not in e, (name, e)
+        for key in (
+            "parse_ms",
+            "lines",
+            "compile_ms",
+            "load_ms",
+            "step_us",
+            "baseline_step_us",
+            "max_violation",
+            "baseline_max_violation",
+        ):
+            assert key in e, (name, key)
+        assert set(e["step_us"]) == {"p50", "p99"}
+        assert e["max_violation"] <= 1e-6, (name, e["max_violation"])
