@@ -67,7 +67,8 @@ def cmd_compile(args) -> int:
             out = Path(args.output)
             if len(results) > 1:
                 out = out / (Path(f).stem + ".sctc")
-            artifact.write_artifact(sk, out, codegen=args.codegen)
+            out.parent.mkdir(parents=True, exist_ok=True)
+            artifact.build(sk, out, codegen=None if args.codegen == "none" else args.codegen)
             if args.format == "text":
                 print(f"{f}: wrote {out}")
         elif args.format == "text":

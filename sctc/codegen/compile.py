@@ -1,0 +1,144 @@
+"""``ir.Skill`` -> :class:`CompiledSkill`: CasADi functions per phase plus the metadata the
+runtime needs (everything an artifact stores; no reference to the grammar or the IR)."""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+from dataclasses import dataclass, field
+
+import casadi as ca
+
+from sctc import ir
+from sctc.codegen.layout import ParamLayout
+from sctc.codegen.lower import BUILTIN_ROLES, LoweringError
+from sctc.codegen.phase import PhaseFunctions, PoseWeights, RowInfo, compile_phase
+from sctc.runtime.auto import Profile, toppra_profile
+
+
+@dataclass(frozen=True)
+class CompiledPhase:
+    name: str
+    functions: dict[str, ca.Function]
+    rows: tuple[RowInfo, ...]
+    constraints: tuple[str, ...]
+    n_soft: int
+    hessian: tuple[float, ...]
+    transitions: tuple[str, ...]  # targets, in guard order
+    autos: tuple[Profile, ...]
+    initial: bool
+    terminal: str | None
+    controller: dict = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class CompiledSkill:
+    """A skill ready to run: see :func:`sctc.runtime.bind`."""
+
+    name: str
+    source_hash: str
+    channels: tuple[str, ...]
+    linear_rate: float
+    angular_rate: float
+    layout: ParamLayout
+    phases: tuple[CompiledPhase, ...]
+    weights: PoseWeights
+    parameters: tuple[tuple[str, str], ...]  # (role, class)
+
+    def phase_index(self, name: str) -> int:
+        for i, p in enumerate(self.phases):
+            if p.name == name:
+                return i
+        raise KeyError(f"no phase {name!r}; phases are {[p.name for p in self.phases]}")
+
+    @property
+    def initial(self) -> int:
+        return next(i for i, p in enumerate(self.phases) if p.initial)
+
+    def bind(self, world, ee_pose, config=None):
+        """Shortcut for :func:`sctc.runtime.bind` (``world``: :class:`sctc.runtime.World`)."""
+        from sctc.runtime.step import RuntimeConfig, bind
+
+        return bind(self, world, ee_pose, config or RuntimeConfig())
+
+    def content_hash(self) -> str:
+        """Hash of the serialized functions and metadata (keys the C build cache)."""
+        h = hashlib.sha256(self.source_hash.encode())
+        for p in self.phases:
+            for k in sorted(p.functions):
+                h.update(p.functions[k].serialize().encode())
+        return h.hexdigest()[:16]
+
+
+def check_skill(skill: ir.Skill) -> None:
+    """Structural checks the runtime relies on; raises LoweringError saying what to fix."""
+    names = [p.name for p in skill.phases]
+    if len(set(names)) != len(names):
+        raise LoweringError(f"duplicate phase names in {names}")
+    inits = [p.name for p in skill.phases if p.initial]
+    if len(inits) != 1:
+        raise LoweringError(f"exactly one phase must be initial, found {inits or 'none'}")
+    for p in skill.phases:
+        for t in p.transitions:
+            if t.target not in names:
+                raise LoweringError(
+                    f"transition to unknown phase {t.target!r}; phases are {names}",
+                    f"phase {p.name!r}",
+                    t.span,
+                )
+    for r in skill.roles:
+        if r in BUILTIN_ROLES:
+            raise LoweringError(f"parameter name {r!r} is reserved; rename it")
+
+
+def compile_skill(skill: ir.Skill, weights: PoseWeights | None = None) -> CompiledSkill:
+    """Lower every phase of ``skill`` (raises :class:`LoweringError` with the location).
+
+    ``weights``: the projection metric (default :class:`PoseWeights()`).
+    """
+    weights = weights or PoseWeights()
+    check_skill(skill)
+    layout = ParamLayout(
+        channels=tuple(skill.interface.channels),
+        roles=tuple(skill.roles),
+        n_auto=max((len(p.auto) for p in skill.phases), default=0),
+    )
+    phases = []
+    for p in skill.phases:
+        pf: PhaseFunctions = compile_phase(p, layout, skill.interface, weights)
+        phases.append(
+            CompiledPhase(
+                name=p.name,
+                functions=pf.functions,
+                rows=pf.rows,
+                constraints=tuple(c.name for c in p.constraints),
+                n_soft=pf.n_soft,
+                hessian=pf.hessian,
+                transitions=tuple(t.target for t in p.transitions),
+                autos=tuple(toppra_profile(a.duration) for a in p.auto),
+                initial=p.initial,
+                terminal=p.terminal,
+                controller=_jsonable(dataclasses.asdict(p.controller)),
+            )
+        )
+    return CompiledSkill(
+        name=skill.name,
+        source_hash=skill.source_hash,
+        channels=layout.channels,
+        linear_rate=skill.interface.linear_rate,
+        angular_rate=skill.interface.angular_rate,
+        layout=layout,
+        phases=tuple(phases),
+        weights=weights,
+        parameters=tuple((p.name, p.cls) for p in skill.parameters),
+    )
+
+
+def _jsonable(x: object) -> object:
+    if isinstance(x, dict):
+        return {k: _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, float) and x in (float("inf"), float("-inf")):
+        return "inf" if x > 0 else "-inf"
+    return x

@@ -1,0 +1,417 @@
+"""The step API: a compiled skill bound to a world, stepped once per control cycle.
+
+``BoundSkill.step(user_input, measured_state)`` runs, in this order: input validation,
+world update (object poses rate-limited by the step bound), phase estimation (guards of
+the current phase evaluated at the previous target; after a transition the new phase's
+guards are evaluated again in the same cycle, at most ``max_transitions`` times), input
+mapping (Algorithm 1) and projection, then the step bound. Nothing raises out of ``step``:
+any failure holds the previous target and logs an event.
+"""
+
+from __future__ import annotations
+
+import collections
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, NamedTuple
+
+import numpy as np
+
+from sctc.codegen.layout import ParamLayout
+from sctc.runtime import se3
+from sctc.runtime.projection import ProjectionConfig, Projector
+
+if TYPE_CHECKING:
+    from sctc.codegen.compile import CompiledSkill
+
+
+STEP_MARGIN = 0.8  # share of the step bound used before the hard-row correction
+
+
+class UserInput(NamedTuple):
+    """Interface channels in [-1, 1] (order of the skill's interface) and the trigger."""
+
+    channels: tuple[float, ...]
+    trigger: bool = False
+
+
+class MeasuredState(NamedTuple):
+    """What the robot and perception report this cycle; ``None`` fields keep their value.
+
+    ``wrench``: external force [N] then torque [N*m] at the end-effector, world frame.
+    ``objects``: role -> 4x4 world pose. ``grasped``: role -> held. ``grasps``: role -> 4x4
+    end-effector -> object transform. ``wheelchair``: 4x4 world pose.
+    """
+
+    wrench: Sequence[float] | None = None
+    objects: Mapping[str, np.ndarray] | None = None
+    grasped: Mapping[str, bool] | None = None
+    grasps: Mapping[str, np.ndarray] | None = None
+    wheelchair: np.ndarray | None = None
+
+
+class Event(NamedTuple):
+    """One log entry. ``kind``: phase_entered, constraint_relaxed, input_rejected,
+    livelock, step_limited, world_limited, world_rejected, hold (numerical failure or
+    internal error)."""
+
+    cycle: int
+    time: float  # [s] since bind
+    kind: str
+    phase: str
+    detail: str
+
+
+class StepResult(NamedTuple):
+    target_pose: np.ndarray  # 4x4 end-effector target H_tar (world) [m]
+    phase: str
+    events: tuple[Event, ...]  # events of this cycle (also appended to BoundSkill.log)
+    violation: float  # worst hard-constraint violation at target_pose [m or rad]
+    relaxed: tuple[str, ...]  # constraints that gave way this cycle
+    iterations: int  # QP solves this cycle
+    status: str  # projection status ("bounded": step-limited, hard rows re-met), or "hold"
+    progress: float  # auto-motion progress s in [0, 1] (1 when the phase has none)
+    terminal: str | None  # "success"/"abort" once a terminal phase is reached
+    controller: dict  # the phase's controller parameters (sctc.ir.ControllerParams fields)
+    limited: bool = False  # the step bound cut this cycle's move
+
+
+@dataclass(frozen=True)
+class World:
+    """Object instances bound to the skill's roles (4x4 world poses, [m])."""
+
+    objects: Mapping[str, np.ndarray]
+    grasps: Mapping[str, np.ndarray] = field(default_factory=dict)
+    wheelchair: np.ndarray = field(default_factory=lambda: np.eye(4))
+    grasped: Mapping[str, bool] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class RuntimeConfig:
+    """``max_step_m`` [m] and ``max_step_rad`` [rad]: largest target change per cycle."""
+
+    dt: float = 0.001  # [s]
+    max_step_m: float = 0.005
+    max_step_rad: float = 0.05
+    max_transitions: int = 8
+    log_size: int = 10000
+    projection: ProjectionConfig = ProjectionConfig()
+
+
+class BindError(ValueError):
+    """The world does not fit the skill; the message lists what is missing."""
+
+
+def _pose16(H: np.ndarray, what: str) -> np.ndarray:
+    H = np.asarray(H, dtype=float)
+    if H.shape != (4, 4) or not np.isfinite(H).all():
+        raise BindError(f"{what} must be a finite 4x4 pose, got shape {H.shape}")
+    return H.ravel(order="F").copy()
+
+
+class BoundSkill:
+    """A compiled skill bound to a world; call :meth:`step` once per cycle."""
+
+    def __init__(
+        self,
+        skill: CompiledSkill,
+        world: World,
+        ee_pose: np.ndarray,
+        config: RuntimeConfig = RuntimeConfig(),
+    ):
+        self.skill = skill
+        self.cfg = config
+        L: ParamLayout = skill.layout
+        self.layout = L
+        missing = [r for r in L.roles if r not in world.objects]
+        if missing:
+            raise BindError(
+                f"skill {skill.name!r} needs object poses for roles {missing}; "
+                f"bind them in World(objects={{...}}) (roles: {list(L.roles)})"
+            )
+        self.P = np.zeros(L.size)
+        self.H_prev = _pose16(ee_pose, "ee_pose")
+        self.P[L.wheelchair : L.wheelchair + 16] = _pose16(world.wheelchair, "wheelchair pose")
+        for r in L.roles:
+            self.P[L.object_pose(r) : L.object_pose(r) + 16] = _pose16(
+                world.objects[r], f"object {r!r}"
+            )
+            g = world.grasps.get(r, np.eye(4))
+            self.P[L.grasp_pose(r) : L.grasp_pose(r) + 16] = _pose16(g, f"grasp {r!r}")
+            self.P[L.grasped_flag(r)] = 1.0 if world.grasped.get(r, r in world.grasps) else 0.0
+        self.P[L.scalar("dt")] = config.dt
+        self._max_lin2 = config.max_step_m**2
+        self._min_cos = float(np.cos(config.max_step_rad))
+        self._i_ch = slice(0, L.n_channels)
+        self._i_trig = L.scalar("trigger")
+        self._i_edge = L.scalar("trigger_edge")
+        self._i_t = L.scalar("t_phase")
+        self._i_active = L.scalar("auto_active")
+        self._i_done = L.scalar("auto_done")
+        self.projectors = [
+            Projector(p, self.P, self.H_prev, config.projection) for p in skill.phases
+        ]
+        self._guards = []
+        for p in skill.phases:
+            g = p.functions["guards"]
+            first = np.zeros(1)
+            outs = (first, np.zeros(g.numel_out(1)), np.zeros(g.numel_out(2)))
+            buf, call = g.buffer()
+            buf.set_arg(0, memoryview(self.H_prev))
+            buf.set_arg(1, memoryview(self.P))
+            for i, o in enumerate(outs):
+                buf.set_res(i, memoryview(o))
+            self._guards.append((buf, call, first, outs))
+        self.log: collections.deque[Event] = collections.deque(maxlen=config.log_size)
+        self.cycle = 0
+        self.time = 0.0
+        self._trigger_prev = False
+        self._limited = False
+        self._world_limited = False
+        self._relaxed: tuple[str, ...] = ()
+        self._violation = 0.0
+        self._events: list[Event] = []
+        self.phase_index = -1
+        self._enter(skill.initial, "initial")
+        self.log.extend(self._events)
+        self._events = []
+
+    # ------------------------------------------------------------------ helpers
+    @property
+    def phase(self) -> str:
+        return self.skill.phases[self.phase_index].name
+
+    @property
+    def target_pose(self) -> np.ndarray:
+        return self.H_prev.reshape(4, 4, order="F").copy()
+
+    def guard_values(self) -> tuple[tuple[str, ...], np.ndarray, np.ndarray]:
+        """Current phase at the current target: (transition targets, fire 0/1 per
+        transition, value of each compared guard expression in depth-first order)."""
+        _, call, _, outs = self._guards[self.phase_index]
+        call()
+        return self.skill.phases[self.phase_index].transitions, outs[1].copy(), outs[2].copy()
+
+    def _event(self, kind: str, detail: str = "") -> None:
+        self._events.append(Event(self.cycle, self.time, kind, self.phase, detail))
+
+    def _enter(self, index: int, why: str) -> None:
+        self.phase_index = index
+        self.t_phase = 0.0
+        ph = self.skill.phases[index]
+        self._durations = [a.duration for a in ph.autos]
+        self._event("phase_entered", why)
+
+    def _auto(self) -> float:
+        """Fill the auto-motion slots of P for this cycle; returns the progress."""
+        ph = self.skill.phases[self.phase_index]
+        P, t, dt = self.P, self.t_phase, self.cfg.dt
+        if not ph.autos:
+            P[self._i_active] = 0.0
+            P[self._i_done] = 1.0
+            return 1.0
+        base = self.layout.auto_ds
+        active = False
+        for k, prof in enumerate(ph.autos):
+            P[base + k] = prof.at(t + dt) - prof.at(t)
+            active = active or t < prof.duration
+        P[self._i_active] = 1.0 if active else 0.0
+        P[self._i_done] = 0.0 if active else 1.0
+        return ph.autos[0].at(t + dt)
+
+    def _hold(self, kind: str, detail: str) -> StepResult:
+        self._event(kind, detail)
+        self._limited = False
+        self.t_phase += self.cfg.dt
+        return self._result("hold", 0, 1.0)
+
+    def _result(self, status: str, iterations: int, progress: float) -> StepResult:
+        ev = tuple(self._events)
+        if ev:
+            self.log.extend(ev)
+            self._events = []
+        ph = self.skill.phases[self.phase_index]
+        return StepResult(
+            self.H_prev.reshape(4, 4, order="F").copy(),
+            ph.name,
+            ev,
+            self._violation,
+            self._relaxed,
+            iterations,
+            status,
+            progress,
+            ph.terminal,
+            ph.controller,
+            self._limited,
+        )
+
+    # ------------------------------------------------------------------ inputs
+    def _read_input(self, user_input) -> str | None:
+        """Write channels/trigger into P; returns a rejection reason or None."""
+        n = self.layout.n_channels
+        try:
+            if isinstance(user_input, UserInput):
+                vals = [float(v) for v in user_input.channels]
+                trig = float(user_input.trigger)
+                if len(vals) != n:
+                    return f"expected {n} channels, got {len(vals)}"
+            else:
+                if isinstance(user_input, np.ndarray):
+                    user_input = user_input.ravel().tolist()
+                vals = [float(v) for v in user_input]
+                if len(vals) == n:
+                    trig = 0.0
+                elif len(vals) == n + 1:
+                    trig = vals.pop()
+                else:
+                    return f"expected {n} channels (+ trigger), got {len(vals)} values"
+        except (TypeError, ValueError) as e:
+            return f"unreadable input {user_input!r}: {e}"
+        for v in vals:
+            if not -1.0 <= v <= 1.0:  # also false for NaN
+                return f"channel not a finite value in [-1, 1]: {vals}"
+        if trig != 0.0 and trig != 1.0:
+            return f"trigger must be 0 or 1, got {trig}"
+        self.P[self._i_ch] = vals
+        pressed = trig > 0.5
+        self.P[self._i_trig] = trig
+        self.P[self._i_edge] = 1.0 if (pressed and not self._trigger_prev) else 0.0
+        self._trigger_prev = pressed
+        return None
+
+    def _read_state(self, s: MeasuredState) -> None:
+        L, P = self.layout, self.P
+        if s.wrench is not None:
+            w = np.asarray(s.wrench, dtype=float).ravel()
+            if w.shape == (6,) and np.isfinite(w).all():
+                P[L.wrench : L.wrench + 6] = w
+            else:
+                self._event("world_rejected", f"wrench {w.tolist()}")
+        if s.grasped:
+            for r, v in s.grasped.items():
+                if r in L.roles:
+                    P[L.grasped_flag(r)] = 1.0 if v else 0.0
+        if s.grasps:
+            for r, H in s.grasps.items():
+                if r in L.roles:
+                    self._set_pose(L.grasp_pose(r), H, f"grasp {r}", limit=False)
+        if s.objects:
+            limited = False
+            for r, H in s.objects.items():
+                if r in L.roles:
+                    limited |= self._set_pose(L.object_pose(r), H, f"object {r}", limit=True)
+            if limited and not self._world_limited:
+                self._event("world_limited", "object pose jump limited by the step bound")
+            self._world_limited = limited
+        if s.wheelchair is not None:
+            self._set_pose(L.wheelchair, s.wheelchair, "wheelchair", limit=True)
+
+    def _set_pose(self, i: int, H, what: str, limit: bool) -> bool:
+        H = np.asarray(H, dtype=float)
+        if H.shape != (4, 4) or not np.isfinite(H).all():
+            self._event("world_rejected", f"{what}: not a finite 4x4 pose")
+            return False
+        cur = self.P[i : i + 16].reshape(4, 4, order="F")
+        if limit:
+            new, lim = se3.limit_step(cur, H, self.cfg.max_step_m, self.cfg.max_step_rad)
+        else:
+            new, lim = H, False
+        self.P[i : i + 16] = new.ravel(order="F")
+        return lim
+
+    # ------------------------------------------------------------------ FSM
+    def _estimate_phase(self) -> None:
+        for n in range(self.cfg.max_transitions + 1):
+            self.P[self._i_t] = self.t_phase
+            self._auto()
+            ph = self.skill.phases[self.phase_index]
+            if not ph.transitions:
+                return
+            _, call, first, _ = self._guards[self.phase_index]
+            call()
+            hit = int(first[0]) - 1
+            if hit < 0:
+                return
+            if n == self.cfg.max_transitions:
+                self._event(
+                    "livelock",
+                    f"more than {self.cfg.max_transitions} transitions in one cycle; "
+                    f"staying in {self.phase!r}; check the guards for a cycle",
+                )
+                return
+            target = ph.transitions[hit]
+            self._enter(self.skill.phase_index(target), f"from {ph.name}")
+            self.P[self._i_edge] = 0.0  # a trigger press fires at most one transition
+
+    # ------------------------------------------------------------------ step
+    def step(self, user_input, measured_state: MeasuredState | None = None) -> StepResult:
+        """One control cycle. Never raises; see :class:`StepResult`."""
+        self.cycle += 1
+        self.time += self.cfg.dt
+        try:
+            bad = self._read_input(user_input)
+            if bad is not None:
+                return self._hold("input_rejected", bad)
+            if measured_state is not None:
+                self._read_state(measured_state)
+            self._estimate_phase()
+            self.P[self._i_t] = self.t_phase
+            progress = self._auto()
+            res = self.projectors[self.phase_index].project()
+            H = res.H
+            if not np.isfinite(H @ H):
+                return self._hold("hold", f"non-finite projection ({res.status})")
+            if res.relaxed != self._relaxed:
+                if res.relaxed:
+                    self._event("constraint_relaxed", ", ".join(res.relaxed))
+                self._relaxed = res.relaxed
+            Hp = self.H_prev
+            dp = H[12:15] - Hp[12:15]
+            lin2 = float(dp @ dp)
+            # trace(R_prev^T R) (entries 3 and 7 are the zero bottom row)
+            c = 0.5 * (float(H[:11] @ Hp[:11]) - 1.0)
+            if lin2 > self._max_lin2 or c < self._min_cos:
+                if not self._limited:
+                    self._event("step_limited", f"requested {lin2**0.5:.4g} m")
+                self._limited = True
+                pj = self.projectors[self.phase_index]
+                A = Hp.reshape(4, 4, order="F").copy()
+                B = H.reshape(4, 4, order="F").copy()  # H views the projector's buffers
+                mlin, mang = self.cfg.max_step_m, self.cfg.max_step_rad
+                # clip with a margin, then pull the clipped pose back onto the hard rows
+                Hc, _ = se3.limit_step(A, B, STEP_MARGIN * mlin, STEP_MARGIN * mang)
+                fixed = pj.correct_hard(Hc.ravel(order="F"))
+                if fixed is not None:
+                    Hf, cut = se3.limit_step(A, fixed.H.reshape(4, 4, order="F"), mlin, mang)
+                    res = res._replace(
+                        status="bounded", iterations=res.iterations + fixed.iterations
+                    )
+                else:
+                    Hf, cut = se3.limit_step(A, B, mlin, mang)
+                Hp[:] = Hf.ravel(order="F")
+                self._violation = (
+                    fixed.violation if fixed is not None and not cut else pj.violation_at(Hp)
+                )
+            else:
+                self._limited = False
+                Hp[:] = H
+                self._violation = res.violation
+            self.t_phase += self.cfg.dt
+            return self._result(res.status, res.iterations, progress)
+        except Exception as e:  # noqa: BLE001 - step must never raise
+            try:
+                return self._hold("hold", f"internal error: {type(e).__name__}: {e}")
+            except Exception:  # noqa: BLE001
+                return StepResult(
+                    self.target_pose, "?", (), float("nan"), (), 0, "hold", 0.0, None, {}
+                )
+
+
+def bind(
+    skill: CompiledSkill,
+    world: World,
+    ee_pose: np.ndarray,
+    config: RuntimeConfig = RuntimeConfig(),
+) -> BoundSkill:
+    """Bind ``skill`` to ``world`` starting from the end-effector target ``ee_pose`` (4x4)."""
+    return BoundSkill(skill, world, ee_pose, config)

@@ -1,0 +1,56 @@
+"""The bundled .sct skills (through the lead's front end) compile, have correct Jacobians
+and run a generated trace without NaN or hard violations."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sctc.paths import skills_dir
+
+frontend = pytest.importorskip("sctc.frontend")
+
+SKILLS = sorted(p.name for p in skills_dir().glob("*.sct"))
+
+
+def _load(name):
+    r = frontend.check_file(skills_dir() / name)
+    if r.skill is None:
+        pytest.skip(f"{name} does not compile in the front end yet")
+    return r.skill
+
+
+@pytest.mark.parametrize("name", SKILLS)
+def test_library_skill_runs(name):
+    from sctc.bench_runtime import default_world, record_trace
+    from sctc.codegen import compile_skill
+    from sctc.runtime import World, bind, se3
+
+    skill = _load(name)
+    c = compile_skill(skill)
+    w = default_world(skill)
+    b = bind(c, World(w["objects"], w["grasps"], w["wheelchair"]), w["ee"])
+    rng = np.random.default_rng(0)
+    for ph in c.phases:
+        if not ph.rows:
+            continue
+        for _ in range(3):
+            H = w["ee"] @ se3.euler_pose(rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.3, 0.3, 3))
+            f = ph.functions["rows"]
+            g, J = (np.array(x) for x in f(H.ravel(order="F"), b.P))
+            Jfd = np.zeros_like(J)
+            for i in range(6):
+                d = np.zeros(6)
+                d[i] = 1e-6
+                gp = np.array(f(se3.retract(H, d).ravel(order="F"), b.P)[0]).ravel()
+                gm = np.array(f(se3.retract(H, -d).ravel(order="F"), b.P)[0]).ravel()
+                Jfd[:, i] = (gp - gm) / 2e-6
+            np.testing.assert_allclose(J, Jfd, rtol=1e-4, atol=1e-5, err_msg=f"{name}:{ph.name}")
+    trace = record_trace(c, w, 1500)
+    worst = 0.0
+    for u in trace:
+        r = b.step(u)
+        assert np.isfinite(r.target_pose).all()
+        if r.status != "hold":
+            worst = max(worst, r.violation)
+    assert worst <= 1e-6
