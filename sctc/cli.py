@@ -71,6 +71,10 @@ def cmd_compile(args) -> int:
             artifact.build(sk, out, codegen=None if args.codegen == "none" else args.codegen)
             if args.format == "text":
                 print(f"{f}: wrote {out}")
+            if args.codegen == "c":
+                artifact.load(out, use_c=True)  # builds the shared library once, cached by hash
+                if args.format == "text":
+                    print(f"{f}: built the C library (cache: {artifact.cache_dir()})")
         elif args.format == "text":
             print(
                 f"{f}: ok: skill {sk.name}, {len(sk.phases)} phases, {n_c} constraints, "

@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from sctc import ir
+from sctc.analyze.deep import deep_lint
 from sctc.analyze.lint import check_block_names, lint
 from sctc.analyze.program import Program, load_program
 from sctc.diagnostics import Diagnostic, error, sort_key
@@ -106,6 +107,7 @@ def check_file(
     diags += d2
     if skill is not None and run_lint:
         diags += lint(skill, root, used)
+        diags += deep_lint(skill)
     if any(d.is_error for d in diags):
         skill = None
     return CheckResult(skill, _dedupe(diags), sources, program)
