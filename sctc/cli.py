@@ -30,7 +30,12 @@ def _check(args, run_lint: bool) -> tuple[int, list]:
     sources: dict[str, str] = {}
     worst = 0
     for f in args.files:
-        res = check_file(f, run_lint=run_lint, extra_roots=tuple(args.path or ()))
+        res = check_file(
+            f,
+            run_lint=run_lint,
+            extra_roots=tuple(args.path or ()),
+            geometry=run_lint and not getattr(args, "fast", False),
+        )
         results.append((f, res))
         all_diags += res.diagnostics
         sources.update(res.sources)
@@ -251,6 +256,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     c.set_defaults(fn=cmd_compile)
     c = files_cmd("lint", "check a skill for mistakes")
+    c.add_argument(
+        "--fast",
+        action="store_true",
+        help="skip the geometric checks (which solve over the constraint set)",
+    )
     c.set_defaults(fn=cmd_lint)
 
     c = sub.add_parser("fmt", help="print a .sct file in canonical form")

@@ -41,6 +41,19 @@ def _raw_sources(path: str | Path) -> dict[str, str]:
     return {}
 
 
+def _geometry(path, db, skill: ir.Skill, extra_roots) -> list[Diagnostic]:
+    """The geometric checks, in the skill's scene, with frames from the bound objects."""
+    from sctc.analyze.geometric import check_geometry, world_for
+
+    base, classes = world_for(skill)
+    if classes:
+        again = check_file(
+            path, db, run_lint=False, extra_roots=extra_roots, instance_classes=classes
+        )
+        skill = again.skill or skill
+    return check_geometry(skill, base)
+
+
 def _dedupe(diags: list[Diagnostic]) -> list[Diagnostic]:
     seen, out = set(), []
     for d in diags:
@@ -57,8 +70,13 @@ def check_file(
     skill_name: str | None = None,
     run_lint: bool = True,
     extra_roots: tuple[str, ...] = (),
+    instance_classes: dict[str, str] | None = None,
+    geometry: bool = False,
 ) -> CheckResult:
-    """Compile a skill file to IR; never raises on bad input."""
+    """Compile a skill file to IR; never raises on bad input.
+
+    ``instance_classes`` maps roles to the classes of the world objects they will be bound
+    to, so that frames come from those objects (a thermos's tip, not a generic bottle's)."""
     db = db or load_db()
     program, diags = load_program(path, extra_roots)
     if program is None:
@@ -103,11 +121,15 @@ def check_file(
     skill_ast = skills[0]
     if any(d.is_error for d in diags):
         return CheckResult(None, _dedupe(diags), sources, program)
-    skill, d2, used = lower_skill(skill_ast, program.blocks(), db, root.kind, sources)
+    skill, d2, used = lower_skill(
+        skill_ast, program.blocks(), db, root.kind, sources, instance_classes
+    )
     diags += d2
     if skill is not None and run_lint:
         diags += lint(skill, root, used)
         diags += deep_lint(skill)
+        if geometry and not any(d.is_error for d in diags):
+            diags += _geometry(path, db, skill, extra_roots)
     if any(d.is_error for d in diags):
         skill = None
     return CheckResult(skill, _dedupe(diags), sources, program)

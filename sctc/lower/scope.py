@@ -34,9 +34,20 @@ class ResolveError(Exception):
 
 @dataclass(frozen=True)
 class Role:
+    """A parameter: its declared class, and the class whose frames it uses.
+
+    ``instance_cls`` is the class of the world object it is bound to, when the skill is
+    compiled for a world: a thermos bound to a `bottle` parameter has the thermos's tip.
+    """
+
     name: str
     cls: str
     in_hand: bool = False
+    instance_cls: str | None = None
+
+    @property
+    def frame_cls(self) -> str:
+        return self.instance_cls or self.cls
 
 
 @dataclass
@@ -71,7 +82,7 @@ class Scope:
             return ir.EEFrame(frame, None, specs[frame].offset)
         if role in ("world",):
             return WORLD
-        cls = "wheelchair" if role == "wheelchair" else self.roles[role].cls
+        cls = "wheelchair" if role == "wheelchair" else self.roles[role].frame_cls
         specs = self.db.frames(cls)
         if frame not in specs:
             raise ResolveError(
@@ -112,7 +123,7 @@ class Scope:
             self.used_frames.add(head)
             frame, rest = self.frames[head], parts[1:]
         elif head in self.roles or head in BUILTIN_ROLES:
-            cls = self.roles[head].cls if head in self.roles else BUILTIN_ROLES[head]
+            cls = self.roles[head].frame_cls if head in self.roles else BUILTIN_ROLES[head]
             specs = self.db.frames(cls)
             if len(parts) > 1 and parts[1] in specs:
                 frame, rest = self.role_frame(head, parts[1], ref.span), parts[2:]

@@ -34,7 +34,9 @@ class SkillLowerer:
         db: ObjectDB,
         kind: str = "sct",
         sources: dict[str, str] | None = None,
+        instance_classes: dict[str, str] | None = None,
     ):
+        self.instance_classes = dict(instance_classes or {})
         self.skill = skill
         self.sources = sources or {}
         source_text = self.sources.get(skill.span.path, "")
@@ -65,7 +67,17 @@ class SkillLowerer:
                     )
                 )
                 continue
-            roles[p.name] = Role(p.name, p.cls, p.in_hand)
+            inst = self.instance_classes.get(p.name)
+            if inst is not None and not self.db.is_a(inst, p.cls):
+                self.diags.append(
+                    error(
+                        "wrong-class",
+                        f"`{p.name}` is a `{p.cls}`; a `{inst}` cannot be bound to it",
+                        p.span,
+                    )
+                )
+                inst = None
+            roles[p.name] = Role(p.name, p.cls, p.in_hand, inst)
         goal = None
         for name in ("goal", "target"):
             if name in roles and not roles[name].in_hand:
@@ -973,8 +985,11 @@ def lower_skill(
     db: ObjectDB,
     kind: str = "sct",
     sources: dict[str, str] | None = None,
+    instance_classes: dict[str, str] | None = None,
 ) -> tuple[ir.Skill | None, list[Diagnostic], set[str]]:
-    lw = SkillLowerer(skill, blocks, db, kind, sources)
+    """Lower one skill; ``instance_classes`` (role -> class of the bound world object) makes
+    frames come from the objects the skill will run on rather than the declared classes."""
+    lw = SkillLowerer(skill, blocks, db, kind, sources, instance_classes)
     try:
         out = lw.lower()
     except ResolveError as exc:  # a problem outside any statement

@@ -15,7 +15,7 @@ FILES = sorted(DEEP.glob("*.sct"))
 
 
 def _codes(path: Path):
-    res = check_file(path)
+    res = check_file(path, geometry=True)
     return [(d.code, d.span.line if d.span else None, d.severity) for d in res.diagnostics]
 
 
@@ -45,6 +45,17 @@ def test_every_check_has_a_trigger_and_a_clean_file():
         assert any(re.search(rf"# expect-none:.*\b{code}\b", t) for t in text.values()), code
 
 
+def test_geometric_checks_find_what_intervals_cannot():
+    for name, code in (
+        ("geo_impossible.sct", "impossible-transition"),
+        ("geo_empty.sct", "empty-phase"),
+        ("geo_dead_axis.sct", "dead-axis"),
+    ):
+        fast = [d.code for d in check_file(DEEP / name).diagnostics]
+        deep = [d.code for d in check_file(DEEP / name, geometry=True).diagnostics]
+        assert code not in fast and code in deep, (name, fast, deep)
+
+
 def test_chatter_overlap_is_an_error_and_livelocks():
     res = check_file(DEEP / "chatter_overlap.sct")
     (d,) = [d for d in res.diagnostics if d.code == "chatter"]
@@ -58,7 +69,7 @@ def test_chatter_overlap_is_an_error_and_livelocks():
 def test_bundled_skills_pass_deep_lint():
     for p in sorted(skills_dir().rglob("*")):
         if p.suffix in (".sct", ".yaml") and "lib" not in p.parts:
-            res = check_file(p)
+            res = check_file(p, geometry=True)
             assert res.ok and not res.diagnostics, (p.name, res.diagnostics)
 
 

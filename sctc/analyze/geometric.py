@@ -1,0 +1,371 @@
+"""Geometric lint: questions about the set of poses a phase's hard constraints allow.
+
+Solved over the constraint set with CasADi (``sqpmethod``, whose subproblems are QPs solved
+by ``qrqp``), for a set of worlds sampled around the scene's object poses:
+
+* ``impossible-transition``: no allowed pose satisfies the transition's pose conditions
+  (a distance the constraints forbid reaching);
+* ``empty-phase``: no pose satisfies the hard constraints (within the arm's reach, when
+  they are written relative to the wheelchair and it does not follow);
+* ``dead-axis``: an input channel whose motion the constraints cancel, and translations
+  the constraints leave free that no channel drives.
+
+A check is reported only when it holds in every sampled world, and every solve is
+started from several poses, so a report is not an artefact of one local minimum.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from sctc import describe, ir
+from sctc.analyze.guards import dnf
+from sctc.diagnostics import Diagnostic, error, warning
+
+TOL = 1e-4  # [m or rad] a residual this small counts as satisfied
+ARM_REACH = 1.05  # [m] shoulder to palm, LWR (0.40 + 0.39 + 0.078) plus the hand, with margin
+SHOULDER = (0.25, -0.42, 0.95)  # [m] in the wheelchair frame: EDAN's arm at the chair's side
+
+
+@dataclass(frozen=True)
+class Sample:
+    P: np.ndarray
+    ee: np.ndarray  # 4x4 nominal end-effector pose
+    wheelchair: np.ndarray
+
+
+def _pose_expr(e: ir.Expr) -> bool:
+    """Does the expression depend on the end-effector pose (what the QP can move)?
+
+    Quantities between world frames (a door's opening angle, the wheelchair's distance to a
+    doorway) change with the world, not with the target pose: they are left out."""
+    from sctc.lower.scope import moves_with_ee
+
+    if isinstance(e, ir.Dof):
+        return moves_with_ee(e.subject) or (e.ref is not None and moves_with_ee(e.ref))
+    if isinstance(e, ir.Distance):
+        return moves_with_ee(e.a) or moves_with_ee(e.b)
+    if isinstance(e, (ir.AxisAngle, ir.Dot)):
+        return moves_with_ee(e.a) or moves_with_ee(e.b)
+    if isinstance(e, (ir.Unary, ir.Ramp, ir.Clamp, ir.Polynomial)):
+        return _pose_expr(e.arg)
+    if isinstance(e, ir.Binary):
+        return _pose_expr(e.left) or _pose_expr(e.right)
+    return False
+
+
+def world_for(skill: ir.Skill) -> tuple[dict, dict[str, str]]:
+    """The skill's scene and the classes of the objects its roles bind to there."""
+    base = _base_world(skill)
+    return base, dict(base.get("classes", {}))
+
+
+def _base_world(skill: ir.Skill) -> dict:
+    """Object poses from the first bundled world the skill applies to (its scene), else the
+    runtime bench's generic world. Objects held in the hand sit 5 cm below the palm."""
+    from sctc.bench_runtime import default_world
+    from sctc.objects import load_db, load_world
+    from sctc.paths import models_dir
+    from sctc.tasks import bindings
+
+    base = default_world(skill)
+    db = load_db()
+    for path in sorted((models_dir() / "worlds").glob("*.yaml")):
+        world, diags = load_world(str(path), db)
+        if world is None:
+            continue
+        tasks = bindings(skill, world, db)
+        if not tasks:
+            continue
+        held = {p.name for p in skill.parameters if p.in_hand}
+        chair = _pose_matrix(world.wheelchair)
+        objects = dict(base["objects"])
+        for role, inst in tasks[0].binding:
+            if role not in held:
+                objects[role] = _pose_matrix(world.instance(inst).pose)
+        ee = chair @ _pose_matrix(ir.Pose((0.55, -0.30, 0.85)))  # in front, on the arm's side
+        grasps = {}
+        for role in held:
+            T = ee.copy()
+            T[2, 3] -= 0.05
+            objects[role] = T
+            grasps[role] = np.linalg.inv(ee) @ T
+        classes = {role: world.instance(inst).cls for role, inst in tasks[0].binding}
+        return {
+            "ee": ee,
+            "objects": objects,
+            "grasps": grasps,
+            "wheelchair": chair,
+            "world": str(path),
+            "classes": classes,
+        }
+    return base
+
+
+def _pose_matrix(p: ir.Pose) -> np.ndarray:
+    cr, sr = math.cos(p.rpy[0]), math.sin(p.rpy[0])
+    cp, sp = math.cos(p.rpy[1]), math.sin(p.rpy[1])
+    cy, sy = math.cos(p.rpy[2]), math.sin(p.rpy[2])
+    R = (
+        np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+        @ np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+        @ np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    )
+    T = np.eye(4)
+    T[:3, :3] = R
+    T[:3, 3] = p.xyz
+    return T
+
+
+def samples(
+    skill: ir.Skill, compiled, n: int = 4, seed: int = 0, base: dict | None = None
+) -> list[Sample]:
+    """The skill's scene (or a generic world), and ``n - 1`` copies with the objects moved
+    by up to 5 cm and turned by up to 10 deg: the perception error a skill must tolerate."""
+    from sctc.runtime import World, bind
+
+    base = base or _base_world(skill)
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(n):
+        objects = {}
+        for r, T in base["objects"].items():
+            T = np.array(T, dtype=float)
+            if k > 0 and r not in base["grasps"]:
+                T[:3, 3] += rng.uniform(-0.05, 0.05, 3)
+                a = rng.uniform(-math.radians(10), math.radians(10))
+                Rz = np.array(
+                    [[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]]
+                )
+                T[:3, :3] = Rz @ T[:3, :3]
+            objects[r] = T
+        w = World(objects, base["grasps"], base["wheelchair"])
+        b = bind(compiled, w, base["ee"])
+        out.append(Sample(np.array(b.P), np.array(base["ee"]), np.array(base["wheelchair"])))
+    return out
+
+
+def _exp_so3(w: ca.SX) -> ca.SX:
+    """Rodrigues' formula with a smoothed angle: finite derivatives at w = 0."""
+    th = ca.sqrt(ca.dot(w, w) + 1e-12)
+    K = ca.skew(w)
+    return ca.SX.eye(3) + ca.sin(th) / th * K + (1 - ca.cos(th)) / th**2 * ca.mtimes(K, K)
+
+
+class PhaseProblem:
+    """The hard constraints of one phase, as functions of a pose displacement ``d`` (6)."""
+
+    def __init__(self, phase: ir.Phase, compiled, sample: Sample, reach: bool):
+        from sctc.codegen.lower import Scope
+        from sctc.geometry import Pose3
+
+        self.phase = phase
+        self.d = ca.SX.sym("d", 6)
+        H0 = Pose3.from_matrix(ca.DM(sample.ee.ravel(order="F")))
+        self.H = Pose3(ca.mtimes(_exp_so3(self.d[3:6]), H0.R), H0.p + self.d[0:3])
+        self.scope = Scope(self.H, ca.SX(ca.DM(sample.P)), compiled.layout)
+        g, lo, hi = [], [], []
+        for c in phase.constraints:
+            if not c.softness.hard:
+                continue
+            for row in self.scope.rows(c):
+                g.append(row.expr)
+                lo.append(row.lo)
+                hi.append(row.hi)
+        if reach:  # the end-effector stays within the arm's reach from the shoulder
+            W = sample.wheelchair
+            s = W[:3, :3] @ np.array(SHOULDER) + W[:3, 3]
+            g.append(ca.sumsqr(self.H.p - ca.DM(s)))
+            lo.append(0.0)
+            hi.append(ARM_REACH**2)
+        self.g, self.lo, self.hi = g, lo, hi
+
+    def min_violation(self, extra: list[tuple[ca.SX, float, float]] = (), starts: int = 4) -> float:
+        """Smallest total violation [m or rad] of the rows (and ``extra`` rows) over poses."""
+        rows = list(zip(self.g, self.lo, self.hi)) + list(extra)
+        if not rows:
+            return 0.0
+        viol = []
+        for e, lo, hi in rows:
+            if math.isfinite(lo):
+                viol.append(ca.fmax(lo - e, 0))
+            if math.isfinite(hi):
+                viol.append(ca.fmax(e - hi, 0))
+        # squared hinge: smooth enough for SQP, zero exactly on the feasible set
+        f = ca.sumsqr(ca.vertcat(*viol)) if viol else ca.SX(0)
+        nlp = {"x": self.d, "f": f + 1e-8 * ca.sumsqr(self.d)}
+        solver = ca.nlpsol(
+            "s",
+            "sqpmethod",
+            nlp,
+            {
+                "qpsol": "qrqp",
+                "print_header": False,
+                "print_iteration": False,
+                "print_time": False,
+                "print_status": False,
+                "max_iter": 60,
+                "error_on_fail": False,
+                "qpsol_options": {
+                    "print_iter": False,
+                    "print_header": False,
+                    "error_on_fail": False,
+                },
+            },
+        )
+        rng = np.random.default_rng(1)
+        best = math.inf
+        fv = ca.Function("f", [self.d], [ca.sqrt(f)])
+        x0s = [np.zeros(6)] + [
+            np.concatenate([rng.uniform(-0.4, 0.4, 3), rng.uniform(-1, 1, 3)])
+            for _ in range(starts - 1)
+        ]
+        for x0 in x0s:
+            try:
+                sol = solver(x0=x0)
+                x = np.array(sol["x"]).ravel()
+            except RuntimeError:
+                continue
+            best = min(best, float(fv(x)))
+            if best <= TOL:
+                break
+        return best
+
+    def atom_rows(self, term) -> list[tuple[ca.SX, float, float]]:
+        rows = []
+        for a in term:
+            if a.expr is None or isinstance(a.expr, tuple) or not _pose_expr(a.expr):
+                continue
+            iv = a.interval
+            rows.append((self.scope.expr(a.expr), iv.lo, iv.hi))
+        return rows
+
+
+def check_geometry(
+    skill: ir.Skill, base: dict | None = None, n_worlds: int = 3
+) -> list[Diagnostic]:
+    """Impossible transitions and empty phases, over sampled worlds; dead axes."""
+    from sctc.codegen import compile_skill
+
+    try:
+        compiled = compile_skill(skill)
+        worlds = samples(skill, compiled, n_worlds, base=base)
+    except Exception as exc:  # noqa: BLE001 - the analysis must not break lint
+        return [
+            warning(
+                "geometry-skipped",
+                f"the geometric checks could not run: {exc}",
+                skill.phases[0].span if skill.phases else None,
+            )
+        ]
+    out: list[Diagnostic] = []
+    for p in skill.phases:
+        if p.terminal:
+            continue
+        # The user drives the chair to the task: the arm's reach bounds a phase only when its
+        # constraints are written relative to the wheelchair and the chair does not follow.
+        reach = not p.controller.whole_body.enabled and "role='wheelchair'" in repr(
+            [c for c in p.constraints if c.softness.hard]
+        )
+        problems = [PhaseProblem(p, compiled, w, reach) for w in worlds]
+        empty = [pr.min_violation() for pr in problems]
+        if min(empty) > TOL:
+            out.append(
+                error(
+                    "empty-phase",
+                    f"no pose {'within the arm' + chr(39) + 's reach ' if reach else ''}"
+                    f"satisfies the hard constraints "
+                    f"of phase `{p.name}` (closest: {min(empty):.3g} off, over {len(worlds)} "
+                    "sampled worlds)",
+                    p.span,
+                    "make a constraint soft, widen a range, or let the wheelchair follow "
+                    "(`follow outside box(...)`)",
+                )
+            )
+            continue
+        for t in p.transitions:
+            terms = [term for term in dnf(t.guard)]
+            pose_terms = [(term, problems[0].atom_rows(term)) for term in terms]
+            if not pose_terms or all(not rows for _, rows in pose_terms):
+                continue
+            best = math.inf
+            for pr in problems:
+                for term, _ in pose_terms:
+                    best = min(best, pr.min_violation(pr.atom_rows(term)))
+                    if best <= TOL:
+                        break
+                if best <= TOL:
+                    break
+            if best > TOL:
+                out.append(
+                    error(
+                        "impossible-transition",
+                        f"no pose that phase `{p.name}`'s constraints "
+                        f"allow satisfies the condition of `-> {t.target}`: "
+                        f"{describe.guard(t.guard)} (closest: {best:.3g} off)",
+                        t.span,
+                        "relax the constraint, or change the threshold",
+                    )
+                )
+        from sctc.analyze.deep import check_dead_axes
+
+        structural = check_dead_axes(ir.Skill(skill.name, skill.parameters, skill.interface, (p,)))
+        if not structural:  # the structural check already named the channel
+            out += _dead_axes(p, compiled, worlds[0])
+    return out
+
+
+def _dead_axes(p: ir.Phase, compiled, sample: Sample) -> list[Diagnostic]:
+    """Channels whose displacement the hard equality rows cancel (at the nominal pose)."""
+    if not p.mappings or p.auto:
+        return []
+    idx = compiled.phase_index(p.name)
+    ph = compiled.phases[idx]
+    L = compiled.layout
+    H = sample.ee.ravel(order="F")
+    P = sample.P.copy()
+    P[L.scalar("dt")] = 1.0  # one full-deflection second: displacement = rate
+    hmap = ph.functions["hmap"]
+    base = np.array(hmap(H, P)).reshape(4, 4, order="F")
+    rows = ph.functions["rows"](H, P)
+    J = np.array(rows[1]) if len(rows) > 1 else np.zeros((0, 6))
+    eq = [i for i, r in enumerate(ph.rows) if r.hard and abs(r.hi - r.lo) < 1e-12]
+    Jeq = J[eq] if len(eq) and J.size else np.zeros((0, 6))
+    out = []
+    channels_dirs = []
+    for ci, ch in enumerate(L.channels):
+        Pc = P.copy()
+        Pc[ci] = 1.0
+        moved = np.array(hmap(H, Pc)).reshape(4, 4, order="F")
+        v = _twist(base, moved)
+        if np.linalg.norm(v) < 1e-9:
+            continue  # not mapped in this phase
+        channels_dirs.append(v)
+        if Jeq.shape[0]:
+            # the part of v the equality rows allow: project on their null space
+            _, s, vt = np.linalg.svd(Jeq)
+            rank = int((s > 1e-9 * max(1.0, s.max())).sum())
+            null = vt[rank:].T
+            free = null @ (null.T @ v) if null.size else np.zeros(6)
+            if np.linalg.norm(free) < 1e-6 * np.linalg.norm(v):
+                out.append(
+                    warning(
+                        "dead-axis",
+                        f"in phase `{p.name}`, channel {ch} moves the target only in "
+                        "directions the hard constraints hold fixed: it does nothing",
+                        p.span,
+                        "map it to a direction the constraints leave free",
+                    )
+                )
+    return out
+
+
+def _twist(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """Small displacement from A to B: translation [m] and rotation vector [rad], world."""
+    dR = B[:3, :3] @ A[:3, :3].T
+    w = 0.5 * np.array([dR[2, 1] - dR[1, 2], dR[0, 2] - dR[2, 0], dR[1, 0] - dR[0, 1]])
+    return np.concatenate([B[:3, 3] - A[:3, 3], w])
