@@ -1,0 +1,284 @@
+"""The controller stack: interpolator -> arm impedance + whole-body base follower + hand.
+
+One ``step`` per 1 ms control cycle turns the runtime's target tcp pose ``H_tar`` and the
+phase's ``ControllerParams`` into arm torques, a base command (forward speed, yaw rate) and
+hand torques; the momentum observer and the safety monitor run alongside. The algebra runs
+in CasADi (``sctc.control.compiled``); Pinocchio supplies kinematics and dynamics.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+import pinocchio as pin
+
+from sctc.control.compiled import (
+    LIM,
+    N_ARM,
+    N_BASE,
+    WB,
+    Buffered,
+    build_law,
+    build_observer,
+    native,
+)
+from sctc.control.dynamics import RobotModel
+from sctc.control.hand import TORQUE_LIMITS as HAND_TORQUE_LIMITS
+from sctc.control.hand import HandConfig, HandController
+from sctc.control.impedance import ImpedanceConfig, ImpedanceGains
+from sctc.control.interpolator import InterpolatorLimits
+from sctc.control.safety import SafetyMonitor
+from sctc.control.whole_body import BaseCommand, WholeBodyConfig, box_lever
+from sctc.ir import ControllerParams
+from sctc.sim.robot import ARM_HOME, HAND_ACTUATED, ROBOT_JOINTS
+from sctc.sim.state import RobotState
+
+__all__ = ["ControllerStack", "RobotState", "StackOutput"]
+
+_BIG = 1e9  # stands in for an infinite box side
+
+
+class StackOutput(NamedTuple):
+    arm_torque: np.ndarray  # (7,) [N*m]
+    base: BaseCommand  # forward [m/s], yaw rate [rad/s]
+    hand_torque: np.ndarray  # (15,) [N*m], order HAND_ACTUATED
+    H_cmd: np.ndarray  # 4x4 interpolated tcp pose the impedance tracks
+    H_tcp: np.ndarray  # 4x4 measured tcp pose (from the model)
+    wrench: np.ndarray  # (6,) estimated external wrench at the tcp [N, N*m], world
+    tripped: bool
+
+
+_HAND_IDX = np.array([ROBOT_JOINTS.index(n) for n in HAND_ACTUATED])
+_NR = N_BASE + N_ARM
+_ARM = slice(N_BASE, _NR)
+
+
+class ControllerStack:
+    """Everything between the runtime's target pose and the actuators, at ``dt`` = 1 ms.
+
+    Call ``reset(state)`` once, then ``step(H_tar, params, state)`` every cycle. With
+    ``compiled`` the CasADi laws are compiled to C (cached on disk; interpreted if no C
+    compiler is found).
+    """
+
+    def __init__(
+        self,
+        robot: RobotModel | None = None,
+        dt: float = 1e-3,
+        limits: InterpolatorLimits | None = None,
+        impedance: ImpedanceConfig | None = None,
+        whole_body: WholeBodyConfig | None = None,
+        hand: HandConfig | None = None,
+        observer_gain: float = 60.0,
+        compiled: bool = True,
+    ) -> None:
+        self.robot = robot or RobotModel()
+        if self.robot.nv != len(ROBOT_JOINTS):
+            raise ValueError("the robot model must be EDAN (sctc.control.dynamics.RobotModel)")
+        self.dt = dt
+        self.limits = limits or InterpolatorLimits()
+        self.impedance = impedance or ImpedanceConfig()
+        self.wb_cfg = whole_body or WholeBodyConfig()
+        self.hand = HandController(hand)
+        self.safety = SafetyMonitor()
+        law = build_law(dt, self.impedance.regularization, self.hand.cfg.damping)
+        damping = np.asarray(self.robot.model.damping, dtype=float)
+        obs = build_observer(self.robot.nv, dt, observer_gain, damping)
+        if compiled:
+            law, obs = native(law), native(obs)
+        self._law = Buffered(law)
+        self._obs = Buffered(obs)
+        self._obs_data = self.robot.model.createData()
+        a = self._law.args
+        lim = self.limits
+        a[10][: len(LIM)] = (
+            lim.linear_velocity,
+            lim.linear_acceleration,
+            lim.angular_velocity,
+            lim.angular_acceleration,
+            lim.gain,
+        )
+        a[10][len(LIM) :] = self.impedance.torque_limits
+        a[14][:] = HAND_TORQUE_LIMITS
+        w = self.wb_cfg
+        for key, val in (
+            ("gain", w.gain),
+            ("heading_gain", w.heading_gain),
+            ("v_max", w.max_speed),
+            ("w_max", w.max_yaw_rate),
+            ("a_max", w.max_acceleration),
+            ("wa_max", w.max_yaw_acceleration),
+        ):
+            a[12][WB.index(key)] = val
+        self._params: ControllerParams | None = None
+        self._heading: float | None = None
+        self._q_null_default = ARM_HOME.copy()
+        self._started = False
+        self._obs_fresh = True
+
+    # ------------------------------------------------------------------ lifecycle
+    def reset(self, state: RobotState) -> np.ndarray:
+        """Start from the measured state, the interpolator at rest at the measured tcp pose.
+
+        Returns that pose (4x4), a good first ``H_tar``.
+        """
+        H = self.kinematics(state.q)[0].copy()
+        self.hold_pose(H)
+        self._set_base(0.0, 0.0)
+        self._heading = None
+        self._params = None
+        self.safety.reset()
+        self._q_null_default = state.q[_ARM].copy()
+        self._law.args[8][:] = self._q_null_default
+        self._obs_reset(state)
+        self._started = True
+        return H
+
+    def reset_safety(self) -> None:
+        """Clear a latched safety trip (the event log stays in ``safety.events``)."""
+        self.safety.reset()
+
+    def hold_pose(self, H: np.ndarray) -> None:
+        """Put the interpolator at rest at pose ``H`` (4x4)."""
+        np.copyto(self._law.args[3], H)
+        self._law.args[4][:] = 0.0
+
+    @property
+    def commanded_pose(self) -> np.ndarray:
+        """The interpolator's current pose (4x4)."""
+        return self._law.args[3].copy()
+
+    def kinematics(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """tcp pose (4x4, a view valid until the next call) and 6 x nv Jacobian at ``q``."""
+        m, d = self.robot.model, self.robot.data
+        pin.computeJointJacobians(m, d, q)
+        pin.updateFramePlacement(m, d, self.robot.tcp)
+        J = pin.getFrameJacobian(m, d, self.robot.tcp, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        return d.oMf[self.robot.tcp].homogeneous, J
+
+    def _set_base(self, v: float, w: float) -> None:
+        wb = self._law.args[12]
+        wb[WB.index("prev_v")] = v
+        wb[WB.index("prev_w")] = w
+
+    def _obs_reset(self, state: RobotState) -> None:
+        M = pin.crba(self.robot.model, self._obs_data, state.q)
+        a = self._obs.args
+        np.copyto(a[0], M[:_NR])
+        np.copyto(a[1], M[:_NR])
+        Mf = np.triu(M) + np.triu(M, 1).T
+        a[5][:_NR] = Mf[:_NR] @ state.v
+        a[5][_NR:] = 0.0
+        self._obs_fresh = True
+
+    def _load_params(self, params: ControllerParams, state: RobotState) -> None:
+        a = self._law.args
+        g = ImpedanceGains(params, self.impedance)
+        a[6][:6], a[6][6:12], a[6][12], a[6][13] = g.k, g.d, g.kn, g.dn
+        if params.elbow is not None:
+            elbow = np.asarray(params.elbow, dtype=float)
+            if elbow.shape != (N_ARM,):
+                raise ValueError(f"ControllerParams.elbow needs {N_ARM} joint angles [rad]")
+            a[8][:] = elbow
+        else:
+            a[8][:] = self._q_null_default
+        wb, b = a[12], params.whole_body
+        wb[0:3] = np.clip(np.asarray(b.lo, float), -_BIG, _BIG)
+        wb[3:6] = np.clip(np.asarray(b.hi, float), -_BIG, _BIG)
+        wb[WB.index("enabled")] = float(b.enabled)
+        wb[WB.index("hold")] = float(b.hold_heading)
+        wb[WB.index("px")], wb[WB.index("py")] = box_lever(b, self.wb_cfg)
+        qt, k = self.hand.targets(params.hand, state.q[_HAND_IDX])
+        a[13][30:45], a[13][45:60] = qt, k
+        self._params = params
+
+    # ------------------------------------------------------------------ control
+    def control(
+        self, H_tar: np.ndarray, params: ControllerParams, state: RobotState
+    ) -> tuple[np.ndarray, BaseCommand, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Interpolator + impedance + whole-body + hand law (no observer): the benchmarked part.
+
+        Returns arm torques (with gravity), base command, hand torques, commanded pose,
+        Jacobian and gravity vector. Arrays are reused by the next call: copy to keep them.
+        """
+        if not self._started:
+            raise RuntimeError("call ControllerStack.reset(state) before stepping")
+        q, v = state.q, state.v
+        if params is not self._params:
+            if params != self._params:  # a new phase (equal copies are cheap to skip)
+                self._load_params(params, state)
+            self._params = params
+        a = self._law.args
+        H, J = self.kinematics(q)
+        g = pin.computeGeneralizedGravity(self.robot.model, self.robot.data, q)
+        np.copyto(a[0], H)
+        np.copyto(a[1], J[:, :_NR])
+        np.copyto(a[2], v[:_NR])
+        np.copyto(a[5], H_tar)
+        np.copyto(a[7], q[_ARM])
+        np.copyto(a[9], g[_ARM])
+        np.copyto(a[11], state.H_chair)
+        b = params.whole_body
+        if b.enabled and b.hold_heading:
+            if self._heading is None:
+                Hc = state.H_chair
+                self._heading = math.atan2(Hc[1, 0], Hc[0, 0])
+                a[12][WB.index("heading")] = self._heading
+        else:
+            self._heading = None
+        h = a[13]
+        h[0:15] = q[_HAND_IDX]
+        h[15:30] = v[_HAND_IDX]
+        h[60:75] = g[_HAND_IDX]
+        tau, IPn, ipvn, base, htau, _ = self._law()
+        np.copyto(a[3], IPn)
+        np.copyto(a[4], ipvn)
+        a[12][WB.index("prev_v")] = base[0]
+        a[12][WB.index("prev_w")] = base[1]
+        return tau, BaseCommand(float(base[0]), float(base[1])), htau, IPn, J, g
+
+    def observe(self, state: RobotState, J: np.ndarray) -> np.ndarray:
+        """Momentum-observer step; returns the estimated external tcp wrench [N, N*m]."""
+        m, d = self.robot.model, self._obs_data
+        a = self._obs.args
+        np.copyto(a[1], a[0])
+        M = pin.crba(m, d, state.q)
+        np.copyto(a[0], M[:_NR])
+        nle = pin.nonLinearEffects(m, d, state.q, state.v)
+        np.copyto(a[2], state.v)
+        np.copyto(a[3], state.tau[:_NR])
+        np.copyto(a[4], nle[:_NR])
+        np.copyto(a[6], J[:, :_NR])
+        st, F = self._obs()
+        if self._obs_fresh:
+            # the torques measured before the first command never acted: start from here
+            self._obs_reset(state)
+            self._obs_fresh = False
+            F[:] = 0.0
+            return F
+        np.copyto(a[5], st)
+        return F
+
+    @property
+    def external_torque(self) -> np.ndarray:
+        """Observer residual [N] / [N*m] on the base and arm joints (copy)."""
+        return self._obs.args[5][_NR:].copy()
+
+    def step(
+        self, H_tar: np.ndarray, params: ControllerParams, state: RobotState, phase: str = ""
+    ) -> StackOutput:
+        """One 1 kHz cycle: target tcp pose (4x4 world) and phase parameters -> commands."""
+        tau, base, htau, H_cmd, J, g = self.control(H_tar, params, state)
+        wrench = self.observe(state, J)
+        force = math.sqrt(wrench[0] ** 2 + wrench[1] ** 2 + wrench[2] ** 2)
+        H = self.robot.data.oMf[self.robot.tcp].homogeneous
+        if self.safety.check(force, params.safety_force, state.time, phase):
+            tau = g[_ARM].copy()
+            base = BaseCommand(0.0, 0.0)
+            self._set_base(0.0, 0.0)
+            self.hold_pose(H)
+        return StackOutput(
+            tau.copy(), base, htau.copy(), H_cmd.copy(), H, wrench.copy(), self.safety.tripped
+        )

@@ -1,0 +1,29 @@
+"""Simulation of EDAN in MuJoCo: model files, scenes, stepping, sensors and frame readout."""
+
+from sctc.sim.contacts import hand_contacts, is_grasped
+from sctc.sim.frames import frame_poses, site_pose, wheelchair_pose
+from sctc.sim.robot import ARM_JOINTS, HAND_ACTUATED, ROBOT_JOINTS, edan_xml, robot_index
+from sctc.sim.scene import SCENES, Scene, load_scene, scene_path
+from sctc.sim.simulation import Simulation, SimulationWarning, WristWrench
+from sctc.sim.state import RobotState
+
+__all__ = [
+    "ARM_JOINTS",
+    "HAND_ACTUATED",
+    "ROBOT_JOINTS",
+    "SCENES",
+    "RobotState",
+    "Scene",
+    "Simulation",
+    "SimulationWarning",
+    "WristWrench",
+    "edan_xml",
+    "frame_poses",
+    "hand_contacts",
+    "is_grasped",
+    "load_scene",
+    "robot_index",
+    "scene_path",
+    "site_pose",
+    "wheelchair_pose",
+]
