@@ -15,7 +15,7 @@ from sctc.lower.scope import WORLD, ResolveError, Role, Scope, moves_with_ee
 from sctc.objects.db import ObjectDB
 from sctc.parse import ast as A
 
-HAND_CONFIGURATIONS = ("open", "power", "pinch", "hold", "relax")
+HAND_CONFIGURATIONS = ("open", "ready", "power", "pinch", "hook", "hold", "relax")
 MANIFOLDS = ("cone", "cylinder", "plane", "sphere", "box")
 TAU = 2 * math.pi
 
