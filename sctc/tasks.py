@@ -32,7 +32,9 @@ def bundled_skills(root: Path | None = None) -> list[Path]:
     root = root or skills_dir()
     out = []
     for p in sorted(root.rglob("*")):
-        if p.suffix not in (".sct", ".yaml", ".yml") or "lib" in p.relative_to(root).parts:
+        parts = p.relative_to(root).parts
+        # libraries hold blocks; the paper's listings are references, not tasks
+        if p.suffix not in (".sct", ".yaml", ".yml") or "lib" in parts or "paper" in parts:
             continue
         out.append(p)
     return out
