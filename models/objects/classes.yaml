@@ -21,31 +21,33 @@ container:
     grasp: {xyz: [0, 0, 0.05]}
     tip: {xyz: [0, 0, 0.10]}
 
+# Grasp frames of upright containers: z (the hand's approach) along +x of the object, the
+# palm on its -x side, x (along the fingers) along -y: rpy [-pi/2, 0, -pi/2].
 bottle:
   is: container
   doc: A container with a narrow opening, grasped around its body and tilted to pour.
   properties: {height_m: 0.25, radius_m: 0.04, mass_kg: 0.8}
   frames:
     opening: {xyz: [0, 0, 0.25]}
-    tip: {xyz: [0, 0, 0.25]}
-    grasp: {xyz: [0, 0, 0.12]}
+    tip: {xyz: [0, -0.037, 0.25]}
+    grasp: {xyz: [-0.045, 0, 0.125], rpy: [-1.5707963, 0, -1.5707963]}
 
 thermos:
   is: bottle
-  doc: The pilot study's thermos, full of water.
-  properties: {height_m: 0.26, radius_m: 0.04, mass_kg: 1.0}
+  doc: The pilot study's thermos, full of water (sites of models/scenes/kitchen.xml).
+  properties: {height_m: 0.25, radius_m: 0.04, mass_kg: 0.9}
   frames:
-    opening: {xyz: [0, 0, 0.26]}
-    tip: {xyz: [0, 0, 0.26]}
-    grasp: {xyz: [0, 0, 0.13]}
+    opening: {xyz: [0, 0, 0.25]}
+    tip: {xyz: [0, -0.037, 0.25]}  # the rim point it pours over
+    grasp: {xyz: [-0.045, 0, 0.125], rpy: [-1.5707963, 0, -1.5707963]}
 
 mug:
   is: container
-  doc: An open cup, the pouring target.
-  properties: {height_m: 0.10, radius_m: 0.045, mass_kg: 0.3}
+  doc: An open cup, the pouring target (sites of models/scenes/kitchen.xml).
+  properties: {height_m: 0.10, radius_m: 0.04, mass_kg: 0.3}
   frames:
     opening: {xyz: [0, 0, 0.10]}
-    grasp: {xyz: [0, 0, 0.05]}
+    grasp: {xyz: [-0.045, 0, 0.05], rpy: [-1.5707963, 0, -1.5707963]}
 
 handle:
   is: object
@@ -56,30 +58,34 @@ handle:
 
 drawer:
   is: handle
-  doc: A drawer on a slide; its origin is at the front face, x pointing out of the cabinet.
+  doc: A drawer on a slide; origin on the floor under the closed drawer's front face, x out of
+    the cabinet (the way it opens), z up. The frames move with the drawer (sites of
+    models/scenes/drawer.xml); `grasp` has z into the cabinet, for a palm facing the handle.
   properties: {travel_m: 0.35}
   frames:
-    handle: {xyz: [0.03, 0, 0]}
-    grasp: {xyz: [0.03, 0, 0]}
+    handle: {xyz: [0.05, 0, 0.68]}
+    grasp: {xyz: [0.075, 0, 0.625], rpy: [0, -1.5707963, 0]}
 
 door:
   is: handle
-  doc: A hinged door leaf; origin on the hinge axis at floor level, x across the leaf, y out of the
-    leaf towards the side it opens from, z up. It turns with the leaf.
-  properties: {width_m: 0.86, height_m: 2.0}
+  doc: A hinged door leaf that opens away from the approach side; origin on the hinge axis at
+    floor level, x normal to the closed leaf pointing the way it opens, y along the leaf from
+    its free edge to the hinge, z up. It turns with the leaf (sites of models/scenes/door.xml).
+  properties: {width_m: 0.744, height_m: 2.0}
   frames:
-    hinge: {}
-    handle: {xyz: [0.78, 0.06, 1.0]}
-    grasp: {xyz: [0.78, 0.06, 1.0]}
+    hinge: {xyz: [0, 0, 1.0]}
+    handle: {xyz: [-0.067, -0.64, 1.0]}
+    grasp: {xyz: [-0.093, -0.64, 0.945], rpy: [3.1415927, -1.5707963, 0]}
 
 doorway:
   is: object
-  doc: The opening a door closes; origin on the hinge side at floor level, x across the opening,
-    y towards the approach side, z up. It does not move.
-  properties: {width_m: 0.86}
+  doc: The opening a door closes; origin on the hinge axis at floor level, x the passage
+    direction, y along the opening towards the hinge, z up (the closed door's frame). It does
+    not move.
+  properties: {width_m: 0.76}
   frames:
-    passage: {xyz: [0.43, 0, 0]}
-    beyond: {xyz: [0.43, -1.0, 0]}
+    passage: {xyz: [-0.02, -0.38, 0]}
+    beyond: {xyz: [1.0, -0.38, 0]}
 
 wheelchair:
   doc: EDAN's power wheelchair; origin at floor level in the chair's centre, x forward, z up.
