@@ -1,9 +1,11 @@
-"""Commands beyond the front end: `sctc bench` (and, as they land, run, demo, study)."""
+"""Commands beyond the front end: `sctc run`, `sctc demo`, `sctc study`, `sctc bench`."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sys
+from pathlib import Path
 
 
 def cmd_bench(args) -> int:
@@ -24,7 +26,251 @@ def cmd_bench(args) -> int:
     return 0
 
 
+# ------------------------------------------------------------------------------ run
+
+
+def _task_for(skill: str, task_name: str | None):
+    """The task a skill file runs as: `--task`, else the bundled task of the same name."""
+    from sctc.episode import TASKS, EpisodeError
+
+    path = Path(skill)
+    if task_name is None:
+        if path.suffix in (".sct", ".yaml", ".yml"):
+            from sctc.frontend import check_file
+
+            res = check_file(path, run_lint=False)
+            task_name = res.skill.name if res.skill is not None else path.stem
+        elif path.suffix == ".sctc" or path.is_dir():
+            from sctc import artifact
+
+            task_name = str(artifact.read_manifest(path).get("name", path.stem))
+        else:
+            task_name = skill
+    if task_name not in TASKS:
+        raise EpisodeError(
+            f"no task runs skill `{task_name}`; name one with --task ({', '.join(sorted(TASKS))})"
+        )
+    task = TASKS[task_name]
+    if path.exists():
+        task = dataclasses.replace(task, skill=path.resolve())
+    return task
+
+
+def _live(progress_every: float = 0.5):
+    state = {"last": -1.0}
+
+    def show(info: dict) -> None:
+        t = float(info.get("time", 0.0))
+        if t - state["last"] < progress_every:
+            return
+        state["last"] = t
+        pct = 100 * float(info.get("progress", 0.0))
+        rt = info.get("realtime")
+        line = f"\r  t = {t:6.1f} s   phase {info.get('phase', '?'):<12s}  {pct:5.1f} %"
+        if rt:
+            line += f"   {rt:.1f}x real time"
+        sys.stderr.write(line)
+        sys.stderr.flush()
+
+    return show
+
+
+def _run(
+    task,
+    user_spec: str,
+    control: str,
+    seed: int,
+    out: Path,
+    viewer: bool,
+    video: bool,
+    max_time: float | None,
+    world: str | None,
+    pose_error=(0.0, 0.0),
+) -> int:
+    from sctc.episode import EpisodeError, run_episode
+    from sctc.users import make_user
+
+    try:
+        user = make_user(user_spec, seed)
+        res = run_episode(
+            task,
+            user,
+            control=control,
+            seed=seed,
+            out_dir=out,
+            max_time_s=max_time,
+            viewer=viewer,
+            video=video,
+            progress=_live(),
+            world=world,
+            pose_error=pose_error,
+        )
+    except (EpisodeError, ValueError, ImportError, OSError) as exc:
+        sys.stderr.write("\n")
+        print(f"sctc run: {exc}", file=sys.stderr)
+        return 1
+    sys.stderr.write("\n")
+    report = _report(task, out)
+    m = res.metrics
+    print(
+        f"{task.name} ({control}, {user_spec}, seed {seed}): "
+        f"{'success' if res.success else 'failure'} ({res.reason}) in "
+        f"{m.get('completion_time_s', float('nan')):.1f} s"
+    )
+    keys = (
+        "liquid_in_target_fraction",
+        "liquid_spilled_fraction",
+        "mode_switches",
+        "safety_trips",
+        "max_constraint_violation",
+        "input_effort",
+    )
+    for k in keys:
+        if k in m:
+            v = m[k]
+            print(f"  {k}: {v:.4g}" if isinstance(v, float) else f"  {k}: {v}")
+    print(
+        f"  wrote {out}/: log.npz, events.json, metrics.json"
+        + (", video" if res.video_path else "")
+        + (f", {report.name}" if report else "")
+    )
+    return 0 if res.success else 1
+
+
+def _report(task, out: Path) -> Path | None:
+    """The run's report, with the skill's diagram when its source is at hand."""
+    from sctc.report import write_report
+
+    skill, source, name = None, "", ""
+    path = Path(str(task.skill))
+    if not path.is_absolute():
+        from sctc.paths import skills_dir
+
+        path = skills_dir() / path
+    if path.suffix in (".sct", ".yaml", ".yml") and path.exists():
+        from sctc.frontend import check_file
+
+        res = check_file(path, run_lint=False)
+        skill, source, name = res.skill, res.sources.get(str(path), ""), path.name
+    try:
+        return write_report(out, skill, task.name.replace("_", " "), source, name)
+    except (OSError, KeyError, ValueError) as exc:
+        print(f"sctc run: no report ({exc})", file=sys.stderr)
+        return None
+
+
+def cmd_run(args) -> int:
+    from sctc.episode import EpisodeError
+
+    try:
+        task = _task_for(args.skill, args.task)
+    except (EpisodeError, OSError, ValueError) as exc:
+        print(f"sctc run: {exc}", file=sys.stderr)
+        return 1
+    out = Path(args.out or f"runs/{task.name}-{args.control}-{args.seed}")
+    out.mkdir(parents=True, exist_ok=True)
+    err = (
+        (args.pose_error[0] / 100.0, args.pose_error[1] * 3.141592653589793 / 180.0)
+        if args.pose_error
+        else (0.0, 0.0)
+    )
+    return _run(
+        task,
+        args.user,
+        args.control,
+        args.seed,
+        out,
+        args.viewer,
+        args.video,
+        args.max_time,
+        args.world,
+        err,
+    )
+
+
+def cmd_demo(args) -> int:
+    from sctc.episode import TASKS
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    print(
+        "sctc demo: pour water in the kitchen, shared control, a simulated spacemouse user",
+        file=sys.stderr,
+    )
+    return _run(
+        TASKS["pour_water"], "spacemouse", "shared", args.seed, out, False, args.video, None, None
+    )
+
+
+def cmd_study(args) -> int:
+    from sctc.study import format_table, print_progress, run_study
+
+    tasks = (
+        tuple(args.tasks.split(",")) if args.tasks else ("pour_water", "open_drawer", "open_door")
+    )
+    result = run_study(
+        tasks=tasks,
+        trials=args.trials,
+        profiles=tuple(args.profiles.split(",")),
+        workers=args.workers,
+        seed=args.seed,
+        controls=tuple(args.controls.split(",")),
+        progress=print_progress,
+        max_time_s=args.max_time,
+        out_dir=args.out,
+    )
+    if args.json:
+        print(
+            json.dumps({k: v for k, v in result.items() if k != "trials"}, indent=2, default=float)
+        )
+    else:
+        print(format_table(result))
+    return 0
+
+
 def register(sub) -> None:
+    c = sub.add_parser("run", help="run a skill on the simulated EDAN with a user")
+    c.add_argument("skill", metavar="SKILL", help=".sct, .yaml or .sctc (or a task name)")
+    c.add_argument("--task", help="the task (scene, objects, success) to run the skill as")
+    c.add_argument("--world", metavar="FILE", help="a world file placing the scene's objects")
+    c.add_argument(
+        "--user",
+        default="spacemouse",
+        help="spacemouse, semg, replay:FILE, device:spacemouse or device:gamepad",
+    )
+    c.add_argument("--control", choices=("shared", "manual"), default="shared")
+    c.add_argument("--seed", type=int, default=0)
+    c.add_argument("--viewer", action="store_true", help="open MuJoCo's interactive viewer")
+    c.add_argument("--video", action="store_true", help="record a video (needs MUJOCO_GL=egl)")
+    c.add_argument("--out", metavar="DIR", help="where to write the log, metrics and report")
+    c.add_argument("--max-time", type=float, metavar="S", help="simulated time limit [s]")
+    c.add_argument(
+        "--pose-error",
+        type=float,
+        nargs=2,
+        metavar=("CM", "DEG"),
+        help="perception error on every object pose",
+    )
+    c.set_defaults(fn=cmd_run)
+
+    c = sub.add_parser("demo", help="pour water in the kitchen with a simulated user")
+    c.add_argument("--out", default="runs/demo", metavar="DIR")
+    c.add_argument("--seed", type=int, default=0)
+    c.add_argument("--video", action="store_true")
+    c.set_defaults(fn=cmd_demo)
+
+    c = sub.add_parser("study", help="the pilot study in simulation: shared vs manual control")
+    c.add_argument("--trials", type=int, default=3)
+    c.add_argument("--profiles", default="spacemouse", help="comma-separated: spacemouse,semg")
+    c.add_argument("--tasks", help="comma-separated (default: all three)")
+    c.add_argument("--controls", default="shared,manual")
+    c.add_argument("--workers", type=int, default=2)
+    c.add_argument("--seed", type=int, default=0)
+    c.add_argument("--max-time", type=float, metavar="S")
+    c.add_argument("--out", metavar="DIR", help="keep every trial's files here")
+    c.add_argument("--json", action="store_true")
+    c.set_defaults(fn=cmd_study)
+
     c = sub.add_parser("bench", help="measure parse, compile, step, controller and scene speed")
     c.add_argument("--json", action="store_true", help="print the results as JSON")
     c.add_argument("--quick", action="store_true", help="short runs (a smoke test)")
