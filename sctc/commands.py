@@ -34,12 +34,19 @@ def _task_for(skill: str, task_name: str | None):
     from sctc.episode import TASKS, EpisodeError
 
     path = Path(skill)
+    if path.suffix in (".sct", ".yaml", ".yml", ".sctc") and not path.exists():
+        raise EpisodeError(f"cannot read {path}: no such file")
+    if path.suffix in (".sct", ".yaml", ".yml"):
+        from sctc.diagnostics import render_text
+        from sctc.frontend import check_file
+
+        res = check_file(path, run_lint=False)
+        if res.skill is None:
+            raise EpisodeError(f"{path} does not compile:\n"
+                               + render_text(res.diagnostics, res.sources))
     if task_name is None:
         if path.suffix in (".sct", ".yaml", ".yml"):
-            from sctc.frontend import check_file
-
-            res = check_file(path, run_lint=False)
-            task_name = res.skill.name if res.skill is not None else path.stem
+            task_name = res.skill.name
         elif path.suffix == ".sctc" or path.is_dir():
             from sctc import artifact
 

@@ -29,7 +29,7 @@ bottle:
   properties: {height_m: 0.25, radius_m: 0.04, mass_kg: 0.8}
   frames:
     opening: {xyz: [0, 0, 0.25]}
-    tip: {xyz: [0, -0.037, 0.25]}
+    tip: {xyz: [0.037, 0, 0.25]}
     grasp: {xyz: [-0.045, 0, 0.125], rpy: [-1.5707963, 0, -1.5707963]}
 
 thermos:
@@ -38,7 +38,7 @@ thermos:
   properties: {height_m: 0.25, radius_m: 0.04, mass_kg: 0.9}
   frames:
     opening: {xyz: [0, 0, 0.25]}
-    tip: {xyz: [0, -0.037, 0.25]}  # the rim point it pours over
+    tip: {xyz: [0.037, 0, 0.22]}  # the spout, opposite the palm: it pours over it
     grasp: {xyz: [-0.045, 0, 0.125], rpy: [-1.5707963, 0, -1.5707963]}
 
 mug:
@@ -73,7 +73,7 @@ door:
     its free edge to the hinge, z up. It turns with the leaf (sites of models/scenes/door.xml).
   properties: {width_m: 0.744, height_m: 2.0}
   frames:
-    hinge: {xyz: [0, 0, 1.0]}
+    hinge: {}  # the hinge axis, z up
     handle: {xyz: [-0.067, -0.64, 1.0]}
     grasp: {xyz: [-0.093, -0.64, 0.945], rpy: [3.1415927, -1.5707963, 0]}
 
@@ -99,7 +99,7 @@ ee:
   doc: The robot's end-effector; tcp at the palm centre, z out of the palm.
   frames:
     tcp: {}
-    flange: {xyz: [0, 0, -0.10]}
+    flange: {xyz: [-0.075, 0, -0.015], rpy: [3.1415927, -1.5707963, 0]}  # ee.flange site
 
 world:
   doc: The world frame, z up.

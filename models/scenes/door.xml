@@ -45,7 +45,7 @@
       <joint name="door_hinge" type="hinge" axis="0 0 1" range="0 1.75" stiffness="6"
              springref="-0.3" damping="4" frictionloss="0.5"/>
       <site name="door.origin" size="0.01"/>
-      <site name="door.hinge" pos="0 0 1.0" size="0.01"/>
+      <site name="door.hinge" size="0.01"/>  <!-- on the hinge axis at floor level -->
       <geom class="leaf" name="door_leaf" pos="0 -0.375 1.0" size="0.02 0.372 0.995"/>
       <geom class="handle" type="box" pos="-0.04 -0.59 1.0" size="0.02 0.008 0.008"/>
       <geom class="handle" name="door_handle" type="capsule" pos="-0.067 -0.64 1.0"

@@ -1,6 +1,6 @@
 """Simulation of EDAN in MuJoCo: model files, scenes, stepping, sensors and frame readout."""
 
-from sctc.sim.contacts import hand_contacts, is_grasped
+from sctc.sim.contacts import hand_contacts, is_grasped, is_held
 from sctc.sim.frames import frame_poses, site_pose, wheelchair_pose
 from sctc.sim.robot import ARM_JOINTS, HAND_ACTUATED, ROBOT_JOINTS, edan_xml, robot_index
 from sctc.sim.scene import SCENES, Scene, load_scene, scene_path
@@ -21,6 +21,7 @@ __all__ = [
     "frame_poses",
     "hand_contacts",
     "is_grasped",
+    "is_held",
     "load_scene",
     "robot_index",
     "scene_path",

@@ -41,3 +41,10 @@ def is_grasped(model: mujoco.MjModel, data: mujoco.MjData, instance: str) -> boo
     """True when the thumb and at least two other parts (fingers or palm) touch ``instance``."""
     parts = hand_contacts(model, data, instance)
     return "thumb" in parts and len(parts) >= 3
+
+
+def is_held(model: mujoco.MjModel, data: mujoco.MjData, instance: str) -> bool:
+    """A grasp (``is_grasped``) or a hook: at least three fingers other than the thumb curled
+    around a handle of ``instance``."""
+    parts = hand_contacts(model, data, instance)
+    return ("thumb" in parts and len(parts) >= 3) or len(parts - {"thumb", "palm"}) >= 3
