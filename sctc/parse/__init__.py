@@ -208,7 +208,7 @@ def parse_text(text: str, path: str) -> tuple[ast.Module | None, list[Diagnostic
             error("nesting-too-deep", "the file is nested too deeply to parse", Span(path, 1, 1))
         ]
     try:
-        module = AstBuilder(path).transform(tree)
+        module = AstBuilder(path, text).transform(tree)
     except VisitError as exc:
         orig = exc.orig_exc
         if isinstance(orig, BuildError):
@@ -217,7 +217,16 @@ def parse_text(text: str, path: str) -> tuple[ast.Module | None, list[Diagnostic
             return None, [
                 error("nesting-too-deep", "an expression is nested too deeply", Span(path, 1, 1))
             ]
-        raise
+        # a bug in the AST builder must not become a traceback for the author
+        line = getattr(getattr(exc, "obj", None), "meta", None)
+        where = Span(path, getattr(line, "line", 1) or 1, getattr(line, "column", 1) or 1)
+        return None, [
+            error(
+                "internal",
+                f"sctc could not build this construct ({orig!r}); please report it",
+                where,
+            )
+        ]
     except RecursionError:
         return None, [
             error("nesting-too-deep", "an expression is nested too deeply", Span(path, 1, 1))

@@ -20,16 +20,38 @@ def _tok_span(path: str, t: Token) -> Span:
     return Span(path, t.line or 0, t.column or 0, t.end_line or 0, t.end_column or 0)
 
 
+def _code(line: str) -> str:
+    """The line without its comment and trailing blanks."""
+    quoted = False
+    for i, ch in enumerate(line):
+        if ch == '"':
+            quoted = not quoted
+        elif ch == "#" and not quoted:
+            return line[:i].rstrip()
+    return line.rstrip()
+
+
 @v_args(meta=True)
 class AstBuilder(Transformer):
-    def __init__(self, path: str):
+    def __init__(self, path: str, text: str = ""):
         super().__init__(visit_tokens=False)
         self.path = path
+        self.lines = text.splitlines()
 
     def _span(self, meta) -> Span:
         if getattr(meta, "empty", True):
             return Span(self.path, 0, 0)
-        return Span(self.path, meta.line, meta.column, meta.end_line, meta.end_column)
+        end_line, end_col = meta.end_line, meta.end_column
+        n = len(self.lines)
+        if end_line > meta.line and 0 < meta.line <= n:
+            # a statement's last token is its newline: end it where its text ends instead
+            nxt = self.lines[end_line - 1] if end_line <= n else ""
+            if end_col <= len(nxt) - len(nxt.lstrip()) + 1:
+                last = min(end_line - 1, n)
+                while last > meta.line and not _code(self.lines[last - 1]):
+                    last -= 1
+                end_line, end_col = last, len(_code(self.lines[last - 1])) + 1
+        return Span(self.path, meta.line, meta.column, end_line, end_col)
 
     # ------------------------------------------------------------- expressions
     def quantity(self, meta, ch):
