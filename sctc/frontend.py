@@ -121,15 +121,25 @@ def check_file(
     skill_ast = skills[0]
     if any(d.is_error for d in diags):
         return CheckResult(None, _dedupe(diags), sources, program)
-    skill, d2, used = lower_skill(
-        skill_ast, program.blocks(), db, root.kind, sources, instance_classes
-    )
-    diags += d2
-    if skill is not None and run_lint:
-        diags += lint(skill, root, used)
-        diags += deep_lint(skill)
-        if geometry and not any(d.is_error for d in diags):
-            diags += _geometry(path, db, skill, extra_roots)
+    try:
+        skill, d2, used = lower_skill(
+            skill_ast, program.blocks(), db, root.kind, sources, instance_classes
+        )
+        diags += d2
+        if skill is not None and run_lint:
+            diags += lint(skill, root, used)
+            diags += deep_lint(skill)
+            if geometry and not any(d.is_error for d in diags):
+                diags += _geometry(path, db, skill, extra_roots)
+    except Exception as exc:  # noqa: BLE001 - a bug in sctc is reported, never a traceback
+        skill = None
+        diags.append(
+            error(
+                "internal",
+                f"sctc failed on this skill ({type(exc).__name__}: {exc}); please report it",
+                skill_ast.span,
+            )
+        )
     if any(d.is_error for d in diags):
         skill = None
     return CheckResult(skill, _dedupe(diags), sources, program)
