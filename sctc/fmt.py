@@ -226,6 +226,8 @@ def _skill(w: _Writer, sk: A.SkillDef) -> None:
             line = f"frame {f.name} = {f.base.dotted}"
             if f.facing is not None:
                 line += f" facing {f.facing.dotted}"
+                if f.facing_from is not None:
+                    line += f" from {f.facing_from.dotted}"
             if f.offset is not None:
                 line += f" offset {expr(f.offset)}"
             if f.rotated is not None:

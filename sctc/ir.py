@@ -84,7 +84,9 @@ class EEFrame:
 
 @dataclass(frozen=True)
 class FacingFrame:
-    """Origin at ``body``; z along ``up``'s z axis; x the horizontal direction to ``toward``.
+    """Origin at ``body``; z along ``up``'s z axis; x the horizontal direction to ``toward``
+    (from ``origin`` when given, else from ``body``: a direction from a fixed frame, such as
+    the wheelchair, stays defined when the body passes straight over ``toward``).
 
     The paper's ``tip_goal``. The DoFs of a ``FacingFrame`` used as a *subject* are those of
     ``body`` expressed in this frame (the tilt of the bottle towards the target).
@@ -94,6 +96,7 @@ class FacingFrame:
     body: FrameExpr
     toward: FrameExpr
     up: FrameExpr
+    origin: FrameExpr | None = None  # direction from this frame's origin (None: from body)
 
 
 @dataclass(frozen=True)

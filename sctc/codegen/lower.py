@@ -12,9 +12,11 @@ from sctc.geometry import Pose3, Row, axis_angle, smooth_norm, weighted_distance
 from sctc.geometry import manifolds as mf
 
 BUILTIN_ROLES = ("world", "wheelchair")
-# [m] the body's own x axis, scaled by this, is added to the direction towards the target so
-# that a FacingFrame stays a rotation when the target is straight above or below the body
-FACING_BLEND = 1e-6
+# [m] Within about this horizontal distance of the target, a FacingFrame's x axis turns
+# smoothly towards the body's own x axis: straight above the target the direction "towards"
+# it is undefined, and without the blend the frame (and every angle measured in it) would
+# flip by half a turn as the body passes over. Far away the bias is FACING_BLEND^2 / d.
+FACING_BLEND = 0.02
 
 
 class LoweringError(ValueError):
@@ -89,8 +91,11 @@ class Scope:
         if isinstance(f, ir.FacingFrame):
             body = self.frame(f.body)
             z = self.frame(f.up).R[:, 2]
-            d = self.frame(f.toward).p - body.p + FACING_BLEND * body.R[:, 0]
-            x = d - ca.dot(d, z) * z
+            start = body.p if f.origin is None else self.frame(f.origin).p
+            d = self.frame(f.toward).p - start
+            d = d - ca.dot(d, z) * z
+            bx = body.R[:, 0] - ca.dot(body.R[:, 0], z) * z
+            x = d + FACING_BLEND**2 / (FACING_BLEND + smooth_norm(d)) * bx
             x = x / smooth_norm(x)
             y = ca.cross(z, x)
             return Pose3(ca.horzcat(x, y, z), body.p)

@@ -149,7 +149,8 @@ class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
             frame: ir.FrameExpr = base
             if fd.facing is not None:
                 toward = scope.frame_only(fd.facing)
-                frame = ir.FacingFrame(fd.name, base, toward, WORLD)
+                origin = scope.frame_only(fd.facing_from) if fd.facing_from is not None else None
+                frame = ir.FacingFrame(fd.name, base, toward, WORLD, origin)
             if fd.offset is not None or fd.rotated is not None:
                 xyz = self._vec3(fd.offset, U.LENGTH, "an offset") if fd.offset else (0, 0, 0)
                 rpy = self._vec3(fd.rotated, U.ANGLE, "a rotation") if fd.rotated else (0, 0, 0)

@@ -255,6 +255,7 @@ class FrameDef:
     offset: Vec | None
     rotated: Vec | None
     span: Span
+    facing_from: Ref | None = None  # the direction is from this frame's origin, not the base's
 
 
 @dataclass(frozen=True)

@@ -217,7 +217,7 @@ class AstBuilder(Transformer):
         return A.RatesDecl(ch[0], ch[1], self._span(meta))
 
     def facing(self, meta, ch):
-        return ("facing", ch[0])
+        return ("facing", (ch[0], ch[1]))
 
     def offset(self, meta, ch):
         return ("offset", ch[0])
@@ -234,13 +234,15 @@ class AstBuilder(Transformer):
                     "duplicate-modifier", f"frame `{name}` has `{key}` twice", self._span(meta)
                 )
             seen[key] = value
+        facing, facing_from = seen.get("facing") or (None, None)
         return A.FrameDef(
             str(name),
             base,
-            seen.get("facing"),
+            facing,
             seen.get("offset"),
             seen.get("rotated"),
             self._span(meta),
+            facing_from,
         )
 
     def phase_flag(self, meta, ch):

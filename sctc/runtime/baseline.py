@@ -19,10 +19,10 @@ from collections.abc import Mapping
 import numpy as np
 
 from sctc import ir
+from sctc.codegen.lower import FACING_BLEND  # [m] the same facing-frame definition
 from sctc.runtime import se3
 
 NORM_EPS = 1e-12
-FACING_BLEND = 1e-6  # [m] same definition as sctc.codegen.lower
 
 
 def _pose(p: ir.Pose) -> np.ndarray:
@@ -77,8 +77,11 @@ class NpScope:
         elif isinstance(f, ir.FacingFrame):
             body = self.frame(f.body)
             z = self.frame(f.up)[:3, 2]
-            d = self.frame(f.toward)[:3, 3] - body[:3, 3] + FACING_BLEND * body[:3, 0]
-            x = d - (d @ z) * z
+            start = body[:3, 3] if f.origin is None else self.frame(f.origin)[:3, 3]
+            d = self.frame(f.toward)[:3, 3] - start
+            d = d - (d @ z) * z
+            bx = body[:3, 0] - (body[:3, 0] @ z) * z
+            x = d + FACING_BLEND**2 / (FACING_BLEND + _norm(d)) * bx
             x = x / _norm(x)
             out = np.eye(4)
             out[:3, :3] = np.column_stack([x, np.cross(z, x), z])

@@ -262,6 +262,8 @@ def to_dict(m: A.Module) -> dict:
             fd: dict = {"frame": list(f.base.parts)}
             if f.facing is not None:
                 fd["facing"] = list(f.facing.parts)
+                if f.facing_from is not None:
+                    fd["facing_from"] = list(f.facing_from.parts)
             if f.offset is not None:
                 fd["offset"] = [_si(x, f.offset.unit) for x in f.offset.items]
             if f.rotated is not None:

@@ -742,6 +742,7 @@ class Importer:
         for fname, fv in d["frames"].value.items() if "frames" in d else []:
             base = _frame_ref(self._need(fv, "frame"))
             facing = _frame_ref(fv.get("facing")) if fv.get("facing") is not None else None
+            ffrom = fv.get("facing_from")
             off = fv.get("offset")
             rot = fv.get("rotated")
             frames.append(
@@ -752,6 +753,7 @@ class Importer:
                     A.Vec(tuple(_num(x) for x in off.value), "m", off.span) if off else None,
                     A.Vec(tuple(_num(x) for x in rot.value), "rad", rot.span) if rot else None,
                     fv.span,
+                    _frame_ref(ffrom) if ffrom is not None else None,
                 )
             )
         defaults = self.controller(d["controller"]) if "controller" in d else []
