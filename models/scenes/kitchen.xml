@@ -48,8 +48,10 @@
       <site name="thermos.opening" pos="0 0 0.25" size="0.008"/>
       <!-- the spout: the rim is 3 cm lower over 90 deg opposite the palm -->
       <site name="thermos.tip" pos="0.037 0 0.22" size="0.006"/>
-      <!-- a thick insulated base: the liquid fills the thermos to 4 cm under the rim -->
-      <geom class="thermos_wall" type="cylinder" pos="0 0 0.09" size="0.035 0.09"/>
+      <!-- a thick insulated base whose top slopes up to the spout (from 15 cm under the palm
+           to 19 cm under the spout), so that tilted, the liquid runs out over the spout -->
+      <geom class="thermos_wall" type="cylinder" pos="0 0 0.075" size="0.035 0.075"/>
+      <geom class="thermos_wall" type="box" size="0.04 0.034 0.02" pos="0.0101 0 0.1528" euler="0 -0.53172 0"/>
       <geom class="thermos_wall" type="box" size="0.003 0.00846 0.105" pos="0.03700 0.00000 0.115" euler="0 0 0.00000"/>
       <geom class="thermos_wall" type="box" size="0.003 0.00846 0.105" pos="0.03418 0.01416 0.115" euler="0 0 0.39270"/>
       <geom class="thermos_wall" type="box" size="0.003 0.00846 0.105" pos="0.02616 0.02616 0.115" euler="0 0 0.78540"/>
@@ -69,69 +71,69 @@
     </body>
 
     <!-- the liquid: 63 spheres, placed as they settle in the thermos (on its base) -->
-    <body name="thermos_liquid00" pos="0.78355 -0.32386 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0042"/></body>
-    <body name="thermos_liquid01" pos="0.77146 -0.30568 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0053"/></body>
-    <body name="thermos_liquid02" pos="0.77178 -0.29366 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0046"/></body>
-    <body name="thermos_liquid03" pos="0.79365 -0.32822 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0057"/></body>
-    <body name="thermos_liquid04" pos="0.80299 -0.30812 0.90543"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0050"/></body>
-    <body name="thermos_liquid05" pos="0.79258 -0.28250 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0044"/></body>
-    <body name="thermos_liquid06" pos="0.80462 -0.32856 0.90546"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0055"/></body>
-    <body name="thermos_liquid07" pos="0.81916 -0.29992 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0048"/></body>
-    <body name="thermos_liquid08" pos="0.80696 -0.28225 0.90545"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0059"/></body>
-    <body name="thermos_liquid09" pos="0.77569 -0.31583 0.90546"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0052"/></body>
-    <body name="thermos_liquid10" pos="0.79355 -0.29343 0.90546"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0045"/></body>
-    <body name="thermos_liquid11" pos="0.79403 -0.27161 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0056"/></body>
-    <body name="thermos_liquid12" pos="0.81494 -0.31005 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0049"/></body>
-    <body name="thermos_liquid13" pos="0.80447 -0.29295 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0043"/></body>
-    <body name="thermos_liquid14" pos="0.80502 -0.27147 0.90545"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0054"/></body>
-    <body name="thermos_liquid15" pos="0.82852 -0.30562 0.90546"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0047"/></body>
-    <body name="thermos_liquid16" pos="0.82839 -0.29402 0.90546"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0058"/></body>
-    <body name="thermos_liquid17" pos="0.81624 -0.27594 0.90545"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0051"/></body>
-    <body name="thermos_liquid18" pos="0.77956 -0.31986 0.91489"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0044"/></body>
-    <body name="thermos_liquid19" pos="0.77150 -0.29967 0.91465"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0055"/></body>
-    <body name="thermos_liquid20" pos="0.77388 -0.28855 0.91497"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0048"/></body>
-    <body name="thermos_liquid21" pos="0.78857 -0.32613 0.91497"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0060"/></body>
-    <body name="thermos_liquid22" pos="0.79281 -0.30436 0.90545"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0053"/></body>
-    <body name="thermos_liquid23" pos="0.79956 -0.27150 0.91496"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0046"/></body>
-    <body name="thermos_liquid24" pos="0.81672 -0.32366 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0057"/></body>
-    <body name="thermos_liquid25" pos="0.82850 -0.29983 0.91477"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0050"/></body>
-    <body name="thermos_liquid26" pos="0.82417 -0.28386 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0043"/></body>
-    <body name="thermos_liquid27" pos="0.77788 -0.30898 0.91375"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0054"/></body>
-    <body name="thermos_liquid28" pos="0.78268 -0.29222 0.90546"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0047"/></body>
-    <body name="thermos_liquid29" pos="0.78387 -0.27582 0.90546"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0059"/></body>
-    <body name="thermos_liquid30" pos="0.80740 -0.31803 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0052"/></body>
-    <body name="thermos_liquid31" pos="0.79900 -0.29931 0.91294"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0045"/></body>
-    <body name="thermos_liquid32" pos="0.81068 -0.27358 0.91459"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0056"/></body>
-    <body name="thermos_liquid33" pos="0.82433 -0.31576 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0049"/></body>
-    <body name="thermos_liquid34" pos="0.81496 -0.28977 0.90548"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0042"/></body>
-    <body name="thermos_liquid35" pos="0.82018 -0.27986 0.91489"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0053"/></body>
-    <body name="thermos_liquid36" pos="0.77498 -0.31408 0.92302"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0046"/></body>
-    <body name="thermos_liquid37" pos="0.78202 -0.30313 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0058"/></body>
-    <body name="thermos_liquid38" pos="0.77608 -0.28354 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0051"/></body>
-    <body name="thermos_liquid39" pos="0.78635 -0.31324 0.90548"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0044"/></body>
-    <body name="thermos_liquid40" pos="0.81116 -0.31403 0.91498"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0055"/></body>
-    <body name="thermos_liquid41" pos="0.79268 -0.29050 0.91599"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0048"/></body>
-    <body name="thermos_liquid42" pos="0.82056 -0.31974 0.91498"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0059"/></body>
-    <body name="thermos_liquid43" pos="0.80957 -0.30119 0.91060"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0052"/></body>
-    <body name="thermos_liquid44" pos="0.81082 -0.28560 0.91514"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0045"/></body>
-    <body name="thermos_liquid45" pos="0.79644 -0.31759 0.90547"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0057"/></body>
-    <body name="thermos_liquid46" pos="0.78184 -0.29607 0.91569"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0050"/></body>
-    <body name="thermos_liquid47" pos="0.78882 -0.27378 0.91502"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0043"/></body>
-    <body name="thermos_liquid48" pos="0.79929 -0.32850 0.91503"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0054"/></body>
-    <body name="thermos_liquid49" pos="0.80686 -0.29498 0.91925"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0047"/></body>
-    <body name="thermos_liquid50" pos="0.79979 -0.28242 0.91375"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0058"/></body>
-    <body name="thermos_liquid51" pos="0.82209 -0.30889 0.91373"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0051"/></body>
-    <body name="thermos_liquid52" pos="0.81703 -0.29466 0.91510"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0044"/></body>
-    <body name="thermos_liquid53" pos="0.82632 -0.28895 0.91496"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0056"/></body>
-    <body name="thermos_liquid54" pos="0.79137 -0.31553 0.91498"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0049"/></body>
-    <body name="thermos_liquid55" pos="0.78805 -0.30509 0.91529"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0060"/></body>
-    <body name="thermos_liquid56" pos="0.78440 -0.28410 0.91264"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0053"/></body>
-    <body name="thermos_liquid57" pos="0.81077 -0.32638 0.91428"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0046"/></body>
-    <body name="thermos_liquid58" pos="0.80091 -0.31018 0.91600"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0057"/></body>
-    <body name="thermos_liquid59" pos="0.80563 -0.27150 0.92411"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0050"/></body>
-    <body name="thermos_liquid60" pos="0.81409 -0.30468 0.91996"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0043"/></body>
-    <body name="thermos_liquid61" pos="0.82393 -0.29525 0.92364"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0055"/></body>
-    <body name="thermos_liquid62" pos="0.81581 -0.27570 0.92406"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0048"/></body>
+    <body name="thermos_liquid00" pos="0.78547 -0.32639 0.87924"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0042"/></body>
+    <body name="thermos_liquid01" pos="0.77431 -0.31318 0.88836"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0053"/></body>
+    <body name="thermos_liquid02" pos="0.77052 -0.30504 0.89236"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0046"/></body>
+    <body name="thermos_liquid03" pos="0.79498 -0.32833 0.87994"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0057"/></body>
+    <body name="thermos_liquid04" pos="0.80306 -0.31018 0.88982"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0050"/></body>
+    <body name="thermos_liquid05" pos="0.79303 -0.29532 0.89786"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0044"/></body>
+    <body name="thermos_liquid06" pos="0.80607 -0.32841 0.87962"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0055"/></body>
+    <body name="thermos_liquid07" pos="0.82047 -0.30184 0.89448"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0048"/></body>
+    <body name="thermos_liquid08" pos="0.80272 -0.29868 0.89761"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0059"/></body>
+    <body name="thermos_liquid09" pos="0.77990 -0.32068 0.88384"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0052"/></body>
+    <body name="thermos_liquid10" pos="0.78807 -0.30166 0.89423"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0045"/></body>
+    <body name="thermos_liquid11" pos="0.78744 -0.28594 0.90477"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0056"/></body>
+    <body name="thermos_liquid12" pos="0.81910 -0.31012 0.88968"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0049"/></body>
+    <body name="thermos_liquid13" pos="0.79612 -0.30457 0.89228"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0043"/></body>
+    <body name="thermos_liquid14" pos="0.79794 -0.28862 0.90297"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0054"/></body>
+    <body name="thermos_liquid15" pos="0.82837 -0.30813 0.89065"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0047"/></body>
+    <body name="thermos_liquid16" pos="0.82734 -0.30766 0.90105"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0058"/></body>
+    <body name="thermos_liquid17" pos="0.80823 -0.29012 0.90174"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0051"/></body>
+    <body name="thermos_liquid18" pos="0.78851 -0.32741 0.88764"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0044"/></body>
+    <body name="thermos_liquid19" pos="0.77399 -0.31177 0.89902"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0055"/></body>
+    <body name="thermos_liquid20" pos="0.77077 -0.30387 0.90475"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0048"/></body>
+    <body name="thermos_liquid21" pos="0.79464 -0.32803 0.90163"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0060"/></body>
+    <body name="thermos_liquid22" pos="0.79336 -0.31293 0.88845"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0053"/></body>
+    <body name="thermos_liquid23" pos="0.79533 -0.27994 0.90715"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0046"/></body>
+    <body name="thermos_liquid24" pos="0.81594 -0.32409 0.88238"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0057"/></body>
+    <body name="thermos_liquid25" pos="0.82074 -0.32029 0.90362"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0050"/></body>
+    <body name="thermos_liquid26" pos="0.82001 -0.29325 0.89893"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0043"/></body>
+    <body name="thermos_liquid27" pos="0.78123 -0.32176 0.89426"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0054"/></body>
+    <body name="thermos_liquid28" pos="0.77889 -0.30177 0.89437"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0047"/></body>
+    <body name="thermos_liquid29" pos="0.77500 -0.28859 0.90356"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0059"/></body>
+    <body name="thermos_liquid30" pos="0.81111 -0.31554 0.88688"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0052"/></body>
+    <body name="thermos_liquid31" pos="0.79681 -0.31444 0.89742"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0045"/></body>
+    <body name="thermos_liquid32" pos="0.81721 -0.28541 0.90509"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0056"/></body>
+    <body name="thermos_liquid33" pos="0.82367 -0.31754 0.88533"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0049"/></body>
+    <body name="thermos_liquid34" pos="0.81258 -0.29665 0.89684"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0042"/></body>
+    <body name="thermos_liquid35" pos="0.82870 -0.29714 0.89783"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0053"/></body>
+    <body name="thermos_liquid36" pos="0.77815 -0.31977 0.90354"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0046"/></body>
+    <body name="thermos_liquid37" pos="0.78380 -0.31094 0.89350"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0058"/></body>
+    <body name="thermos_liquid38" pos="0.77106 -0.29698 0.89768"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0051"/></body>
+    <body name="thermos_liquid39" pos="0.78994 -0.32019 0.88314"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0044"/></body>
+    <body name="thermos_liquid40" pos="0.80072 -0.31903 0.90538"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0055"/></body>
+    <body name="thermos_liquid41" pos="0.79328 -0.30649 0.90066"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0048"/></body>
+    <body name="thermos_liquid42" pos="0.81625 -0.32348 0.89391"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0059"/></body>
+    <body name="thermos_liquid43" pos="0.81114 -0.30504 0.89307"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0052"/></body>
+    <body name="thermos_liquid44" pos="0.81238 -0.31595 0.90435"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0045"/></body>
+    <body name="thermos_liquid45" pos="0.80097 -0.31995 0.88481"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0057"/></body>
+    <body name="thermos_liquid46" pos="0.78382 -0.30456 0.90221"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0050"/></body>
+    <body name="thermos_liquid47" pos="0.77969 -0.28010 0.90670"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0043"/></body>
+    <body name="thermos_liquid48" pos="0.79772 -0.32867 0.89068"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0054"/></body>
+    <body name="thermos_liquid49" pos="0.80460 -0.32937 0.89799"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0047"/></body>
+    <body name="thermos_liquid50" pos="0.80508 -0.30956 0.90104"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0058"/></body>
+    <body name="thermos_liquid51" pos="0.82452 -0.31636 0.89517"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0051"/></body>
+    <body name="thermos_liquid52" pos="0.81714 -0.30767 0.90074"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0044"/></body>
+    <body name="thermos_liquid53" pos="0.82059 -0.29999 0.90609"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0056"/></body>
+    <body name="thermos_liquid54" pos="0.79143 -0.32123 0.89384"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0049"/></body>
+    <body name="thermos_liquid55" pos="0.78816 -0.31637 0.90300"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0060"/></body>
+    <body name="thermos_liquid56" pos="0.78351 -0.29453 0.89938"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0053"/></body>
+    <body name="thermos_liquid57" pos="0.80816 -0.32845 0.88946"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0046"/></body>
+    <body name="thermos_liquid58" pos="0.80539 -0.31947 0.89524"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0057"/></body>
+    <body name="thermos_liquid59" pos="0.80499 -0.28184 0.90649"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0050"/></body>
+    <body name="thermos_liquid60" pos="0.81356 -0.31386 0.89589"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0043"/></body>
+    <body name="thermos_liquid61" pos="0.81191 -0.32592 0.90415"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0055"/></body>
+    <body name="thermos_liquid62" pos="0.82679 -0.28838 0.90242"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0048"/></body>
 
     <body name="mug" pos="0.85 -0.05 0.72" euler="0 0 1.5707963">
       <freejoint name="mug"/>

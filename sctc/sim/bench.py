@@ -2,24 +2,44 @@
 
 from __future__ import annotations
 
+import math
 import time
 
 import numpy as np
 
+from sctc.control.spatial import exp3
 from sctc.control.stack import ControllerStack
-from sctc.ir import ControllerParams
+from sctc.ir import ControllerParams, HandCommand
 from sctc.sim.runner import run_closed_loop
 from sctc.sim.scene import load_scene
 from sctc.sim.simulation import Simulation
 
 
-def scene_bench(name: str, seconds: float = 10.0, warmup: float = 0.3) -> dict[str, float]:
+def _timed(sim, stack, seconds, params, target) -> dict[str, float]:
+    ncon0 = 0
+    t0 = time.perf_counter()
+    res = run_closed_loop(sim, stack, seconds, params, target)
+    wall = time.perf_counter() - t0
+    ncon0 = int(sim.data.ncon)
+    return {
+        "realtime_factor": res.sim_time / wall,
+        "sim_seconds": res.sim_time,
+        "wall_seconds": wall,
+        "us_per_step": wall / res.steps * 1e6,
+        "contacts": ncon0,
+    }
+
+
+def scene_bench(name: str, seconds: float = 10.0, warmup: float = 0.3) -> dict:
     """Real-time factor of scene ``name`` over ``seconds`` of simulated time.
 
     The arm holds a slowly moving target near its home pose (so the controller and the
     observer work every cycle) while the scene's objects (the kitchen's liquid, ...) are
     simulated. Setup (compilation, model loading) and the first ``warmup`` seconds of
-    simulated time (caches, resting objects falling asleep) are not timed.
+    simulated time (caches, resting objects falling asleep) are not timed. For the kitchen,
+    ``liquid_moving`` also times EDAN holding the thermos (grasped by contact) while it tilts
+    it back and forth by up to 40 deg, so the liquid moves all the time; ``slip_m`` [m] is
+    how far the thermos moved in the hand meanwhile.
     """
     sim = Simulation(load_scene(name))
     stack = ControllerStack()
@@ -33,12 +53,33 @@ def scene_bench(name: str, seconds: float = 10.0, warmup: float = 0.3) -> dict[s
 
     if warmup > 0.0:
         run_closed_loop(sim, stack, warmup, params, target)
-    t0 = time.perf_counter()
-    res = run_closed_loop(sim, stack, seconds, params, target)
-    wall = time.perf_counter() - t0
-    return {
-        "realtime_factor": res.sim_time / wall,
-        "sim_seconds": res.sim_time,
-        "wall_seconds": wall,
-        "us_per_step": wall / res.steps * 1e6,
-    }
+    out: dict = _timed(sim, stack, seconds, params, target)
+    if name == "kitchen":
+        out["liquid_moving"] = _liquid_bench(seconds)
+    return out
+
+
+def _liquid_bench(seconds: float) -> dict[str, float]:
+    from sctc.episode.start import start_in_hand  # the contact grasp start condition
+
+    sim, stack = start_in_hand("kitchen", {}, "thermos")
+    hold = ControllerParams(safety_force=80.0, hand=HandCommand("power", stiffness=1.0))
+    G = stack.commanded_pose
+    t_start = sim.time
+
+    def rel() -> np.ndarray:
+        f = sim.frames()
+        return np.linalg.inv(f["ee.tcp"]) @ f["thermos.origin"]
+
+    def target(t: float, _state) -> np.ndarray:
+        s = t - t_start
+        H = G.copy()
+        a = math.radians(40.0) * min(1.0, s / 2.0) * math.sin(0.8 * s)
+        H[:3, :3] = exp3(G[:3, 2] * a) @ G[:3, :3]  # tilt about the approach axis
+        H[2, 3] += 0.08 * min(1.0, s / 2.0)
+        return H
+
+    R0 = rel()
+    res = _timed(sim, stack, seconds, hold, target)
+    res["slip_m"] = float(np.linalg.norm(rel()[:3, 3] - R0[:3, 3]))
+    return res

@@ -1,0 +1,23 @@
+"""Episodes: a task run end to end in simulation with a user, in shared or manual control."""
+
+from sctc.episode.manual import MODES, ManualConfig, ManualControl
+from sctc.episode.observation import Command, Observation, User
+from sctc.episode.run import CONTROLS, EpisodeError, EpisodeResult, resolve_task, run_episode
+from sctc.episode.tasks import TASKS, TaskSpec, default_tasks
+
+__all__ = [
+    "CONTROLS",
+    "MODES",
+    "TASKS",
+    "Command",
+    "EpisodeError",
+    "EpisodeResult",
+    "ManualConfig",
+    "ManualControl",
+    "Observation",
+    "TaskSpec",
+    "User",
+    "default_tasks",
+    "resolve_task",
+    "run_episode",
+]

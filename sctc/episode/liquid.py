@@ -1,0 +1,58 @@
+"""Where the liquid is: the kitchen's spheres counted inside the thermos, the mug, or neither."""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import mujoco
+import numpy as np
+
+
+class Container(NamedTuple):
+    instance: str
+    radius: float  # [m] inner radius
+    height: float  # [m] wall height (a sphere counts up to 2 cm above the rim)
+
+
+def liquid_bodies(model: mujoco.MjModel, source: str) -> np.ndarray:
+    """Body ids of the liquid spheres that start in ``source`` (bodies ``<source>_liquid*``)."""
+    ids = [i for i in range(model.nbody) if model.body(i).name.startswith(f"{source}_liquid")]
+    return np.array(ids, dtype=int)
+
+
+def inside(xpos: np.ndarray, H: np.ndarray, c: Container) -> np.ndarray:
+    local = (xpos - H[:3, 3]) @ H[:3, :3]
+    return (
+        (np.hypot(local[:, 0], local[:, 1]) < c.radius)
+        & (local[:, 2] > -0.005)
+        & (local[:, 2] < c.height + 0.02)
+    )
+
+
+class LiquidGauge:
+    """Fractions of the liquid in the source, in the target and spilled (neither)."""
+
+    def __init__(self, model: mujoco.MjModel, source: Container, target: Container) -> None:
+        self.bodies = liquid_bodies(model, source.instance)
+        if len(self.bodies) == 0:
+            raise ValueError(f"the scene has no liquid in {source.instance!r} (bodies *_liquid*)")
+        self.source, self.target = source, target
+        self._s = model.body(source.instance).id
+        self._t = model.body(target.instance).id
+
+    def _pose(self, data: mujoco.MjData, body: int) -> np.ndarray:
+        H = np.eye(4)
+        H[:3, :3] = data.xmat[body].reshape(3, 3)
+        H[:3, 3] = data.xpos[body]
+        return H
+
+    def measure(self, data: mujoco.MjData) -> dict[str, float]:
+        x = data.xpos[self.bodies]
+        n = float(len(self.bodies))
+        s = inside(x, self._pose(data, self._s), self.source)
+        t = inside(x, self._pose(data, self._t), self.target) & ~s
+        return {
+            "in_target": float(t.sum()) / n,
+            "in_source": float(s.sum()) / n,
+            "spilled": float((~s & ~t).sum()) / n,
+        }

@@ -1,0 +1,100 @@
+"""Start conditions: EDAN at home, or already holding an object by contact physics."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+from sctc.control import ControllerStack, RobotModel
+from sctc.control.ik import solve_ik
+from sctc.ir import ControllerParams, HandCommand
+from sctc.sim import Simulation, is_grasped, load_scene
+from sctc.sim.robot import ARM_HOME
+
+APPROACH_BACK = 0.06  # [m] the pre-grasp pose sits this far back along the approach axis
+POWER_GRASP = HandCommand("power", stiffness=1.0)
+
+
+class StartError(RuntimeError):
+    """The start condition could not be set up physically (IK or grasp failed)."""
+
+
+def _run(sim: Simulation, stack: ControllerStack, H, params, seconds: float) -> None:
+    for _ in range(int(round(seconds / sim.dt))):
+        out = stack.step(H, params, sim.state())
+        sim.apply(out)
+        sim.step()
+
+
+def start_at_home(
+    scene: str, placements: Mapping[str, np.ndarray], arm_q=None
+) -> tuple[Simulation, ControllerStack]:
+    sim = Simulation(load_scene(scene, dict(placements), arm_q=arm_q))
+    stack = ControllerStack()
+    stack.reset(sim.state())
+    return sim, stack
+
+
+def start_before(
+    scene: str, placements: Mapping[str, np.ndarray], instance: str, back: float = 0.15
+) -> tuple[Simulation, ControllerStack]:
+    """EDAN with the tcp ``back`` [m] behind ``<instance>.grasp`` along its approach axis,
+    oriented for the grasp (the user has already turned the hand towards the object)."""
+    robot = RobotModel()
+    G = _grasp_frame(scene, placements, instance)
+    pre = G.copy()
+    pre[:3, 3] -= back * G[:3, 2]
+    q = _ik(robot, pre, instance)
+    sim = Simulation(load_scene(scene, dict(placements), arm_q=q))
+    stack = ControllerStack(robot)
+    stack.reset(sim.state())
+    return sim, stack
+
+
+def _grasp_frame(scene: str, placements: Mapping[str, np.ndarray], instance: str) -> np.ndarray:
+    frames = Simulation(load_scene(scene, dict(placements))).frames()
+    key = f"{instance}.grasp"
+    if key not in frames:
+        raise StartError(f"scene {scene!r} has no site {key!r} to grasp {instance!r} by")
+    return frames[key]
+
+
+def _ik(robot: RobotModel, H: np.ndarray, instance: str) -> np.ndarray:
+    q0 = np.zeros(robot.nv)
+    q0[robot.arm] = ARM_HOME
+    ik = solve_ik(robot, H, q0, restarts=40)
+    if not ik.converged:
+        raise StartError(
+            f"no arm posture reaches the start pose before {instance!r}; move it closer to "
+            "the wheelchair in the world file"
+        )
+    return ik.q[robot.arm]
+
+
+def start_in_hand(
+    scene: str,
+    placements: Mapping[str, np.ndarray],
+    instance: str,
+    hand: HandCommand = POWER_GRASP,
+    approach_s: float = 1.2,
+    close_s: float = 1.2,
+) -> tuple[Simulation, ControllerStack]:
+    """EDAN holding ``instance`` by its ``<instance>.grasp`` site, through contact only.
+
+    The arm starts (by IK) 6 cm back from the grasp frame, moves in with the controller
+    stack, and the hand closes; no weld or equality is added. Raises ``StartError`` if the
+    object is not held afterwards.
+    """
+    robot = RobotModel()
+    G = _grasp_frame(scene, placements, instance)
+    pre = G.copy()
+    pre[:3, 3] -= APPROACH_BACK * G[:3, 2]
+    sim = Simulation(load_scene(scene, dict(placements), arm_q=_ik(robot, pre, instance)))
+    stack = ControllerStack(robot)
+    stack.reset(sim.state())
+    _run(sim, stack, G, ControllerParams(safety_force=80.0), approach_s)
+    _run(sim, stack, G, ControllerParams(safety_force=80.0, hand=hand), close_s)
+    if not is_grasped(sim.model, sim.data, instance):
+        raise StartError(f"the hand did not close on {instance!r} (check its grasp site)")
+    return sim, stack
