@@ -107,8 +107,11 @@ def cmd_fmt(args) -> int:
     worst = 0
     for f in args.files:
         if Path(f).suffix in (".yaml", ".yml"):
-            print(f"{f}: sctc fmt formats .sct files; `sctc convert {f} -o FILE.sct` turns "
-                  "YAML into .sct", file=sys.stderr)
+            print(
+                f"{f}: sctc fmt formats .sct files; `sctc convert {f} -o FILE.sct` turns "
+                "YAML into .sct",
+                file=sys.stderr,
+            )
             worst = 1
             continue
         src, diags = read(f)

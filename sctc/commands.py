@@ -42,8 +42,9 @@ def _task_for(skill: str, task_name: str | None):
 
         res = check_file(path, run_lint=False)
         if res.skill is None:
-            raise EpisodeError(f"{path} does not compile:\n"
-                               + render_text(res.diagnostics, res.sources))
+            raise EpisodeError(
+                f"{path} does not compile:\n" + render_text(res.diagnostics, res.sources)
+            )
     if task_name is None:
         if path.suffix in (".sct", ".yaml", ".yml"):
             task_name = res.skill.name

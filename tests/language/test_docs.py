@@ -22,8 +22,11 @@ def _examples(lang: str, docs: list[Path]):
 def _errors(text: str, path: Path) -> list[str]:
     path.write_text(text)
     res = check_file(path)
-    return [f"{d.span.line if d.span else '?'}: {d.code}: {d.message}" for d in res.diagnostics
-            if d.severity == "error"]
+    return [
+        f"{d.span.line if d.span else '?'}: {d.code}: {d.message}"
+        for d in res.diagnostics
+        if d.severity == "error"
+    ]
 
 
 @pytest.mark.parametrize("text", list(_examples("sct", sorted(DOCS.glob("*.md")))))
