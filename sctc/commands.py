@@ -65,19 +65,22 @@ def _task_for(skill: str, task_name: str | None):
 
 
 def _live(progress_every: float = 0.5):
-    state = {"last": -1.0}
+    """A progress line: rewritten in place on a terminal, a line every 5 s otherwise."""
+    tty = sys.stderr.isatty()
+    every = progress_every if tty else 5.0
+    state = {"last": -1e9}
 
     def show(info: dict) -> None:
         t = float(info.get("time", 0.0))
-        if t - state["last"] < progress_every:
+        if t - state["last"] < every:
             return
         state["last"] = t
         pct = 100 * float(info.get("progress", 0.0))
         rt = info.get("realtime")
-        line = f"\r  t = {t:6.1f} s   phase {info.get('phase', '?'):<12s}  {pct:5.1f} %"
+        line = f"  t = {t:6.1f} s   phase {info.get('phase', '?'):<12s}  {pct:5.1f} %"
         if rt:
             line += f"   {rt:.1f}x real time"
-        sys.stderr.write(line)
+        sys.stderr.write(("\r" + line) if tty else (line + "\n"))
         sys.stderr.flush()
 
     return show
@@ -114,10 +117,10 @@ def _run(
             pose_error=pose_error,
         )
     except (EpisodeError, ValueError, ImportError, OSError) as exc:
-        sys.stderr.write("\n")
-        print(f"sctc run: {exc}", file=sys.stderr)
+        print(f"\nsctc run: {exc}", file=sys.stderr)
         return 1
-    sys.stderr.write("\n")
+    if sys.stderr.isatty():
+        sys.stderr.write("\n")
     report = _report(task, out)
     m = res.metrics
     print(
