@@ -1,0 +1,74 @@
+"""Geometry the simulated users need: frames from an observation, twists, least squares."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+# Weight of the rotation rows in the least squares [m/rad]: 1 rad/s counts like 0.1 m/s.
+ROT_WEIGHT = 0.1
+
+
+def frame(frames: Mapping[str, np.ndarray], name: str) -> np.ndarray:
+    """The 4x4 world pose of frame ``name``; ``KeyError`` lists the visible frames."""
+    try:
+        return np.asarray(frames[name], dtype=float)
+    except KeyError:
+        raise KeyError(
+            f"frame {name!r} is not visible to the user; visible: {sorted(frames)}"
+        ) from None
+
+
+def instance_with(frames: Mapping[str, np.ndarray], suffix: str, exclude: tuple = ()) -> str:
+    """The first instance (sorted) that has a frame ``<instance>.<suffix>``."""
+    for name in sorted(frames):
+        inst, _, f = name.partition(".")
+        if f == suffix and inst not in exclude and inst not in ("ee", "wheelchair"):
+            return inst
+    raise KeyError(f"no visible frame '<instance>.{suffix}'; visible: {sorted(frames)}")
+
+
+def ee_twist(point: np.ndarray, v: np.ndarray, w: np.ndarray, p_ee: np.ndarray) -> np.ndarray:
+    """End-effector twist [m/s, rad/s] (world frame, at ``p_ee``) that moves ``point`` [m] at
+    ``v`` [m/s] while rotating at ``w`` [rad/s]: v_ee = v + w x (p_ee - point)."""
+    return np.concatenate([v + np.cross(w, p_ee - point), w])
+
+
+def channels_for(
+    mapping: np.ndarray, twist: np.ndarray, rot_weight: float = ROT_WEIGHT, rcond: float = 0.05
+) -> np.ndarray:
+    """Channel values that best produce ``twist`` through ``mapping`` (6 x n, twist per unit
+    channel): weighted least squares (rotation rows times ``rot_weight`` [m/rad]), minimum
+    norm, directions with singular values under ``rcond`` x the largest ignored, then scaled
+    down uniformly so that no channel leaves [-1, 1] (which keeps the direction)."""
+    M = np.asarray(mapping, dtype=float)
+    if M.ndim != 2 or M.shape[0] != 6:
+        raise ValueError(f"mapping must be 6 x n_channels, got shape {M.shape}")
+    W = np.array([1.0, 1.0, 1.0, rot_weight, rot_weight, rot_weight])
+    # singular values under ``rcond`` of the largest are dropped: nearly parallel columns (as
+    # normalized_scalar mappings make) must not trade huge opposite inputs for tiny gains
+    c, *_ = np.linalg.lstsq(W[:, None] * M, W * np.asarray(twist, dtype=float), rcond=rcond)
+    c = np.where(np.abs(M).sum(axis=0) > 1e-12, c, 0.0)
+    peak = float(np.max(np.abs(c), initial=0.0))
+    if peak > 1.0:
+        c = c / peak
+    return c
+
+
+def saturate(v: np.ndarray, vmax: float) -> np.ndarray:
+    """``v`` scaled down to norm ``vmax`` if longer."""
+    n = float(np.linalg.norm(v))
+    return v if n <= vmax or n == 0 else v * (vmax / n)
+
+
+def rotation_error(R_from: np.ndarray, R_to: np.ndarray) -> np.ndarray:
+    """Rotation vector [rad] (world frame) taking ``R_from`` to ``R_to``."""
+    R = R_to @ R_from.T
+    c = np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0)
+    angle = float(np.arccos(c))
+    axis = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    s = np.linalg.norm(axis)
+    if s < 1e-9:
+        return np.zeros(3)
+    return axis / s * angle

@@ -1,0 +1,160 @@
+"""Users' decisions on constructed observations (runtime only, no physics)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from harness import ManualPourLoop, PourLoop
+
+from sctc.episode.observation import Observation
+from sctc.users import SPACEMOUSE, Intent, SimulatedUser, make_user
+from sctc.users.geometry import channels_for, ee_twist
+from sctc.users.handles import OpenDrawer
+
+
+def test_least_squares_drives_towards_goal():
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        M = np.zeros((6, 3))
+        M[:3] = rng.normal(size=(3, 3)) * 0.08
+        v = rng.normal(size=3) * 0.05
+        c = channels_for(M, np.concatenate([v, np.zeros(3)]))
+        assert np.all(np.abs(c) <= 1 + 1e-12)
+        assert (M @ c)[:3] @ v > 0  # moves towards the goal
+
+
+def test_least_squares_ignores_unmapped_channels():
+    M = np.zeros((6, 3))
+    M[2, 2] = 0.08
+    c = channels_for(M, np.array([0.1, 0.1, 0.04, 0, 0, 0]))
+    assert c[0] == 0 and c[1] == 0 and c[2] == pytest.approx(0.5)
+
+
+def test_least_squares_with_nearly_parallel_columns():
+    """The pour phase maps x1 and x2 to the same rotation (normalized_scalar along the tip)."""
+    col = np.array([-0.01, -0.05, 0.11, -1.0, 0.19, 0.0])
+    M = np.column_stack([0.1 * col + 1e-3 * np.r_[1, 0, 0, 0, 0, 0], col, [0, 0, 0.08, 0, 0, 0]])
+    want = 0.34 * col
+    c = channels_for(M, want)
+    assert c[1] > 0.3 and abs(c[0]) < 0.1
+    assert (M @ c) @ want > 0.9 * np.linalg.norm(M @ c) * np.linalg.norm(want)
+
+
+def test_rotation_about_a_point():
+    tw = ee_twist(np.array([0.0, 0.1, 0.0]), np.zeros(3), np.array([0, 0, 1.0]), np.zeros(3))
+    # rotating about a point 10 cm to the left moves the origin to +x
+    assert tw[:3] == pytest.approx([0.1, 0, 0])
+
+
+@pytest.mark.parametrize("profile", ["spacemouse", "semg"])
+def test_shared_pour_reaches_pour_and_triggers_only_when_full(profile):
+    loop = PourLoop()
+    user = make_user(profile, 3)
+    user.reset(3, "pour_water", "shared")
+    phases, r = [], None
+    for _ in range(4000):
+        obs = loop.observe()
+        if not phases or phases[-1] != obs.phase:
+            phases.append(obs.phase)
+        if obs.phase == "pour":
+            loop.liquid["in_target"] = min(0.95, loop.liquid["in_target"] + 0.003)
+        cmd = user.act(obs)
+        if cmd.trigger:
+            assert obs.phase == "pour" and loop.liquid["in_target"] > 0.5
+        r = loop.step(cmd)
+        if r.terminal:
+            break
+    assert phases[:4] == ["lift", "carry", "tilt", "pour"]
+    assert r.terminal == "success"
+    tip, mug = obs.frames["thermos.tip"][:3, 3], obs.frames["mug.opening"][:3, 3]
+    assert np.hypot(*(tip - mug)[:2]) < 0.1  # from 0.23 m (the skill's own tip point differs)
+
+
+def test_no_trigger_while_the_mug_stays_empty():
+    loop = PourLoop()
+    user = make_user("spacemouse", 0)
+    user.reset(0, "pour_water", "shared")
+    user.intent.stall_s = 1e9
+    for _ in range(1500):
+        cmd = user.act(loop.observe())
+        assert not cmd.trigger
+        loop.step(cmd)
+
+
+def test_manual_pour_switches_modes_to_correct_the_tip():
+    loop = ManualPourLoop()
+    user = make_user("spacemouse", 1)
+    user.reset(1, "pour_water", "manual")
+    modes = []
+    for _ in range(6000):
+        obs = loop.observe()
+        th = obs.frames["thermos.tip"]
+        if not modes or modes[-1] != obs.phase:
+            modes.append(obs.phase)
+        if np.arccos(th[2, 2]) > 1.0:
+            loop.liquid["in_target"] = min(0.95, loop.liquid["in_target"] + 0.003)
+        cmd = user.act(obs)
+        assert not cmd.trigger  # manual control has no click to give
+        if loop.liquid["in_target"] >= 0.9 and not user.last_intent.w.any():
+            break  # poured: the user stops
+        loop.step(cmd)
+    assert loop.liquid["in_target"] >= 0.9
+    # translate, rotate, and back to translation at least once (rotation is about the TCP)
+    assert modes[:2] == ["manual:translation", "manual:rotation"]
+    assert modes.count("manual:translation") >= 2
+    assert loop.mc.switches >= 3
+    assert loop.mc.closed  # never opened the hand holding the thermos
+
+
+def _drawer_obs(ee: np.ndarray, opened: float, phase: str, t: float = 0.0) -> Observation:
+    origin = np.eye(4)
+    origin[:3, 3] = (0.9 - opened, -0.3, 0.0)
+    origin[:3, :3] = np.diag([-1.0, -1.0, 1.0])  # x out of the cabinet, towards the chair
+    grasp = origin.copy()
+    grasp[:3, 3] += origin[:3, :3] @ np.array([0.075, 0.0, 0.625])
+    # as in the drawer scene: grasp z into the cabinet, x up
+    grasp[:3, :3] = np.column_stack([[0, 0, 1.0], [0, -1.0, 0], -origin[:3, 0]])
+    M = np.zeros((6, 3))
+    M[:3, :3] = np.eye(3) * 0.08
+    frames = {"drawer.origin": origin, "drawer.grasp": grasp, "ee.tcp": ee,
+              "wheelchair.origin": np.eye(4)}  # fmt: skip
+    return Observation(t, phase, (), None, frames, None, ee, M, False, "open_drawer", "shared")
+
+
+def test_drawer_trigger_only_at_the_handle_and_when_open():
+    it = OpenDrawer()
+    far = _drawer_obs(np.eye(4), 0.0, "approach").frames["drawer.grasp"].copy()
+    far[:3, 3] = (0.6, -0.3, 0.6)  # the template holds the hand's orientation: the grasp's
+    obs = _drawer_obs(far, 0.0, "approach")
+    a = it(obs, 3.0, 2.0)
+    assert not a.trigger and a.v[0] > 0  # goes towards the handle (at x = 0.825)
+    at = obs.frames["drawer.grasp"].copy()
+    assert it(_drawer_obs(at, 0.0, "approach"), 3.0, 2.0).trigger
+    pull = it(_drawer_obs(at, 0.05, "pull"), 3.0, 2.0)
+    assert not pull.trigger and pull.v[0] < 0  # pulls out, towards the chair
+    assert it(_drawer_obs(at, 0.26, "pull"), 3.0, 2.0).trigger
+
+
+def test_trigger_press_has_reaction_time_and_hold():
+    user = SimulatedUser(SPACEMOUSE, 0)
+    user.reset(0, "open_drawer", "shared")
+    ee = np.eye(4)
+    presses = []
+    for k in range(300):
+        t = k * 0.01
+        obs = _drawer_obs(ee, 0.0, "approach", t)
+        obs = obs._replace(frames={**obs.frames, "ee.tcp": obs.frames["drawer.grasp"]})
+        presses.append(user.act(obs).trigger)
+    first = presses.index(True) * 0.01
+    expect = SPACEMOUSE.delay_s + SPACEMOUSE.trigger_delay_s
+    assert expect - 0.02 <= first <= expect + 0.03
+    held = np.diff(np.flatnonzero(np.diff(np.r_[0, presses, 0])))[0] * 0.01
+    assert held == pytest.approx(SPACEMOUSE.trigger_hold_s, abs=0.021)
+
+
+def test_intent_is_pure_observation():
+    """Intents only read frames, liquid, phase, mapping: no simulator object needed."""
+    loop = PourLoop()
+    it = make_user("semg", 0).intent
+    out = it(loop.observe(), 2.0, 1.5)
+    assert isinstance(out, Intent) and out.point.shape == (3,)

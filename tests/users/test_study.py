@@ -1,0 +1,76 @@
+"""The study: plan, aggregation, table; and, in the real simulation, a tiny study (two
+workers) and one short shared-control pour episode per profile, end to end."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+
+from sctc import study
+
+# the real-simulation tests take about a minute; SCTC_SKIP_SIM_TESTS=1 skips them
+SIM = os.environ.get("SCTC_SKIP_SIM_TESTS") != "1"
+
+
+def test_plan_pairs_seeds_across_conditions():
+    p = study.plan(["pour_water"], trials=2, profiles=["spacemouse", "semg"], seed=10)
+    assert len(p) == 2 * 2 * 2
+    assert {t.seed for t in p} == {10, 11}
+    with pytest.raises(ValueError, match="profile"):
+        study.plan(["pour_water"], profiles=["joystick"])
+
+
+def _rec(task, control, ok, t, sw=0, reason=None):
+    return {"task": task, "control": control, "profile": "spacemouse", "seed": 0,
+            "success": ok, "time_s": t, "mode_switches": sw, "safety_trips": 0,
+            "reason": reason or ("success" if ok else "timeout")}  # fmt: skip
+
+
+def test_aggregate_and_table_shape():
+    recs = [_rec("pour_water", "shared", True, 30.0), _rec("pour_water", "shared", False, 90.0),
+            _rec("pour_water", "manual", True, 80.0, 7)]  # fmt: skip
+    res = study.aggregate(recs)
+    s = res["tasks"]["pour_water"]["shared"]
+    assert s["success_rate"] == 0.5 and s["time_s_mean"] == 30.0
+    assert res["tasks"]["pour_water"]["manual"]["mode_switches_mean"] == 7
+    table = study.format_table(res)
+    assert "37 s users / 30 s expert" in table and "6.7 switches" in table
+
+
+def test_trial_errors_do_not_stop_the_study():
+    rec = study.run_trial(study.Trial("no_such_task", "shared", "spacemouse", 0))
+    assert rec["reason"] == "error" and "no_such_task" in rec["error"]
+
+
+@pytest.mark.skipif(not SIM, reason="SCTC_SKIP_SIM_TESTS=1")
+def test_tiny_study_two_workers():
+    seen = []
+    res = study.run_study(["pour_water"], trials=1, profiles=["spacemouse"], workers=2,
+                          progress=lambda d, n, r: seen.append((d, n)), max_time_s=8.0)  # fmt: skip
+    cond = res["tasks"]["pour_water"]
+    assert set(cond) == {"shared", "manual"}
+    for c in cond.values():
+        assert {"time_s_mean", "success_rate", "mode_switches_mean"} <= set(c)
+    assert seen[-1] == (2, 2)
+    assert all(r["reason"] != "error" for r in res["trials"]), res["trials"]
+
+
+@pytest.mark.skipif(not SIM, reason="SCTC_SKIP_SIM_TESTS=1")
+@pytest.mark.parametrize("profile", ["spacemouse", "semg"])
+def test_shared_pour_episode_runs(profile, tmp_path):
+    from sctc.episode import run_episode
+    from sctc.users import load_recording, make_user
+
+    res = run_episode("pour_water", make_user(profile, 0), "shared", 0, tmp_path, max_time_s=6.0)
+    assert res.reason in ("timeout", "success", "safety", "terminal")
+    assert "pour_water" == res.metrics["task"]
+    rec = load_recording(res.log_path)
+    assert rec.channels.shape[1] == 3 and len(rec.time) > 100
+    # replaying the episode's own log reproduces it exactly
+    again = run_episode("pour_water", make_user(f"replay:{res.log_path}"), "shared", 0,
+                        tmp_path / "replay", max_time_s=6.0)  # fmt: skip
+    a, b = np.load(res.log_path), np.load(again.log_path)
+    for k in ("user", "target_pos", "meas_pos"):
+        assert np.array_equal(a[k], b[k]), k
