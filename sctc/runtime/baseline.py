@@ -20,6 +20,7 @@ import numpy as np
 
 from sctc import ir
 from sctc.codegen.lower import FACING_BLEND  # [m] the same facing-frame definition
+from sctc.geometry.pose import AXES
 from sctc.runtime import se3
 
 NORM_EPS = 1e-12
@@ -33,14 +34,7 @@ def _norm(v: np.ndarray) -> float:
     return float(np.sqrt(v @ v + NORM_EPS))
 
 
-_AX = {
-    "x": (0, 1.0),
-    "y": (1, 1.0),
-    "z": (2, 1.0),
-    "-x": (0, -1.0),
-    "-y": (1, -1.0),
-    "-z": (2, -1.0),
-}
+_AX = AXES  # axis name -> (index, sign), shared with the CasADi layer
 
 
 def _axis(F: np.ndarray, name: str) -> np.ndarray:
