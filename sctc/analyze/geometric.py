@@ -149,6 +149,19 @@ def samples(
     return out
 
 
+def _uses_role(node: object, role: str) -> bool:
+    """Does an IR node refer to a frame of the world object ``role``?"""
+    import dataclasses
+
+    if isinstance(node, ir.WorldFrame):
+        return node.role == role
+    if isinstance(node, tuple):
+        return any(_uses_role(x, role) for x in node)
+    if dataclasses.is_dataclass(node) and not isinstance(node, type):
+        return any(_uses_role(getattr(node, f.name), role) for f in dataclasses.fields(node))
+    return False
+
+
 def _exp_so3(w: ca.SX) -> ca.SX:
     """Rodrigues' formula with a smoothed angle: finite derivatives at w = 0."""
     th = ca.sqrt(ca.dot(w, w) + 1e-12)
@@ -268,8 +281,8 @@ def check_geometry(
             continue
         # The user drives the chair to the task: the arm's reach bounds a phase only when its
         # constraints are written relative to the wheelchair and the chair does not follow.
-        reach = not p.controller.whole_body.enabled and "role='wheelchair'" in repr(
-            [c for c in p.constraints if c.softness.hard]
+        reach = not p.controller.whole_body.enabled and any(
+            _uses_role(c, "wheelchair") for c in p.constraints if c.softness.hard
         )
         problems = [PhaseProblem(p, compiled, w, reach) for w in worlds]
         empty = [pr.min_violation() for pr in problems]
