@@ -254,35 +254,39 @@ def _fixed(p: ir.Phase) -> list[tuple[ir.FrameExpr, str]]:
 
 def check_dead_axes(skill: ir.Skill) -> list[Diagnostic]:
     """Channels that move nothing: scaled by zero, or driving a translation a constraint fixes."""
+    return [d for p in skill.phases for d in phase_dead_axes(p)]
+
+
+def phase_dead_axes(p: ir.Phase) -> list[Diagnostic]:
+    """``check_dead_axes`` for one phase."""
     out: list[Diagnostic] = []
-    for p in skill.phases:
-        fixed = _fixed(p)
-        for m in p.mappings:
-            for i, (dof, term, k) in enumerate(zip(ir.DOFS, m.components, m.scaling)):
-                if term is None:
-                    continue
-                if k == 0:
-                    out.append(
-                        warning(
-                            "dead-axis",
-                            f"in `{p.name}`, {describe.map_term(term)} "
-                            f"is scaled by 0 and moves nothing",
-                            m.span_of(i),
-                        )
+    fixed = _fixed(p)
+    for m in p.mappings:
+        for i, (dof, term, k) in enumerate(zip(ir.DOFS, m.components, m.scaling)):
+            if term is None:
+                continue
+            if k == 0:
+                out.append(
+                    warning(
+                        "dead-axis",
+                        f"in `{p.name}`, {describe.map_term(term)} "
+                        f"is scaled by 0 and moves nothing",
+                        m.span_of(i),
                     )
-                elif dof in ir.POSITION_DOFS and any(
-                    d == dof and _same_axis(m.ref, f, dof) for f, d in fixed
-                ):
-                    out.append(
-                        warning(
-                            "dead-axis",
-                            f"in `{p.name}`, {describe.map_term(term)} drives "
-                            f"{describe.frame_name(m.ref)}.{dof}, which a constraint fixes: the "
-                            "input does nothing",
-                            m.span_of(i),
-                            "map the channel to a DoF the constraints leave free",
-                        )
+                )
+            elif dof in ir.POSITION_DOFS and any(
+                d == dof and _same_axis(m.ref, f, dof) for f, d in fixed
+            ):
+                out.append(
+                    warning(
+                        "dead-axis",
+                        f"in `{p.name}`, {describe.map_term(term)} drives "
+                        f"{describe.frame_name(m.ref)}.{dof}, which a constraint fixes: the "
+                        "input does nothing",
+                        m.span_of(i),
+                        "map the channel to a DoF the constraints leave free",
                     )
+                )
     return out
 
 

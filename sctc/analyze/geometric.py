@@ -324,10 +324,9 @@ def check_geometry(
                         "relax the constraint, or change the threshold",
                     )
                 )
-        from sctc.analyze.deep import check_dead_axes
+        from sctc.analyze.deep import phase_dead_axes
 
-        structural = check_dead_axes(ir.Skill(skill.name, skill.parameters, skill.interface, (p,)))
-        if not structural:  # the structural check already named the channel
+        if not phase_dead_axes(p):  # else the structural check already named the channel
             out += _dead_axes(p, compiled, worlds[0])
     return out
 
