@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import casadi as ca
 import numpy as np
@@ -27,8 +28,28 @@ from sctc.analyze.guards import dnf
 from sctc.diagnostics import Diagnostic, error, warning
 
 TOL = 1e-4  # [m or rad] a residual this small counts as satisfied
-ARM_REACH = 1.05  # [m] shoulder to palm, LWR (0.40 + 0.39 + 0.078) plus the hand, with margin
-SHOULDER = (0.25, -0.42, 0.95)  # [m] in the wheelchair frame: EDAN's arm at the chair's side
+
+
+@lru_cache(maxsize=1)
+def arm_reach() -> tuple[tuple[float, float, float], float]:
+    """EDAN's shoulder (joint 2) in the wheelchair frame [m] and the palm's distance from it
+    with the arm stretched [m], from the robot model (Pinocchio, ``models/edan``). A sphere
+    of that radius holds every pose the arm reaches, so a phase found empty inside it is
+    empty for the robot."""
+    try:
+        import pinocchio as pin
+
+        from sctc.control.dynamics import RobotModel
+
+        robot = RobotModel()
+        q = np.zeros(robot.model.nq)
+        pin.forwardKinematics(robot.model, robot.data, q)
+        pin.updateFramePlacements(robot.model, robot.data)
+        shoulder = robot.data.oMi[robot.model.getJointId("arm_j2")].translation
+        reach = float(np.linalg.norm(robot.data.oMf[robot.tcp].translation - shoulder))
+        return (float(shoulder[0]), float(shoulder[1]), float(shoulder[2])), reach
+    except Exception:  # noqa: BLE001 - no model: the LWR's numbers (facts.md)
+        return (0.1, -0.265, 0.86), 0.40 + 0.39 + 0.078 + 0.075
 
 
 @dataclass(frozen=True)
@@ -190,11 +211,12 @@ class PhaseProblem:
                 lo.append(row.lo)
                 hi.append(row.hi)
         if reach:  # the end-effector stays within the arm's reach from the shoulder
+            shoulder, radius = arm_reach()
             W = sample.wheelchair
-            s = W[:3, :3] @ np.array(SHOULDER) + W[:3, 3]
+            s = W[:3, :3] @ np.array(shoulder) + W[:3, 3]
             g.append(ca.sumsqr(self.H.p - ca.DM(s)))
             lo.append(0.0)
-            hi.append(ARM_REACH**2)
+            hi.append(radius**2)
         self.g, self.lo, self.hi = g, lo, hi
 
     def min_violation(self, extra: list[tuple[ca.SX, float, float]] = (), starts: int = 4) -> float:
