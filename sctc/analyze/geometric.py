@@ -369,6 +369,12 @@ def _dead_axes(p: ir.Phase, compiled, sample: Sample) -> list[Diagnostic]:
     J = np.array(rows[1]) if len(rows) > 1 else np.zeros((0, 6))
     eq = [i for i, r in enumerate(ph.rows) if r.hard and abs(r.hi - r.lo) < 1e-12]
     Jeq = J[eq] if len(eq) and J.size else np.zeros((0, 6))
+    if Jeq.shape[0]:
+        _, sv, vt = np.linalg.svd(Jeq)
+        rank = int((sv > 1e-9 * max(1.0, sv.max())).sum())
+        null = vt[rank:].T  # the directions the hard equality rows leave free
+    else:
+        null = np.eye(6)
     out = []
     channels_dirs = []
     for ci, ch in enumerate(L.channels):
@@ -381,9 +387,6 @@ def _dead_axes(p: ir.Phase, compiled, sample: Sample) -> list[Diagnostic]:
         channels_dirs.append(v)
         if Jeq.shape[0]:
             # the part of v the equality rows allow: project on their null space
-            _, s, vt = np.linalg.svd(Jeq)
-            rank = int((s > 1e-9 * max(1.0, s.max())).sum())
-            null = vt[rank:].T
             free = null @ (null.T @ v) if null.size else np.zeros(6)
             if np.linalg.norm(free) < 1e-6 * np.linalg.norm(v):
                 out.append(
@@ -395,6 +398,28 @@ def _dead_axes(p: ir.Phase, compiled, sample: Sample) -> list[Diagnostic]:
                         "map it to a direction the constraints leave free",
                     )
                 )
+    out += _undriven_translations(p, sample, null, channels_dirs)
+    return out
+
+
+def _undriven_translations(p: ir.Phase, sample: Sample, null: np.ndarray,
+                           channels: list[np.ndarray]) -> list[Diagnostic]:
+    """Translations along the wheelchair's axes that the hard constraints leave free and that
+    no channel moves at all: the user cannot correct the target along them."""
+    if not channels:
+        return []
+    W = sample.wheelchair[:3, :3]
+    out = []
+    for k, name in enumerate(("forward (x)", "sideways (y)", "up-down (z)")):
+        a = np.concatenate([W[:, k], np.zeros(3)])
+        if np.linalg.norm(a - null @ (null.T @ a)) > 1e-6:
+            continue  # a hard constraint holds this translation
+        if max(abs(float(a @ v)) for v in channels) > 1e-6:
+            continue  # some channel moves the target along it
+        out.append(warning(
+            "undriven-axis", f"in phase `{p.name}`, the constraints leave the {name} "
+            "translation free but no input channel moves the target along it", p.span,
+            "map a channel to it (scaled down if it should move little), or constrain it"))
     return out
 
 
