@@ -158,6 +158,11 @@ class ControllerStack:
         J = pin.getFrameJacobian(m, d, self.robot.tcp, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
         return d.oMf[self.robot.tcp].homogeneous, J
 
+    def drive_base(self, v: float, w: float) -> None:
+        """The base is driven from outside (forward [m/s], yaw rate [rad/s]) this cycle;
+        the whole-body law continues from this command."""
+        self._set_base(v, w)
+
     def _set_base(self, v: float, w: float) -> None:
         wb = self._law.args[12]
         wb[WB.index("prev_v")] = v

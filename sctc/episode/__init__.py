@@ -1,5 +1,6 @@
 """Episodes: a task run end to end in simulation with a user, in shared or manual control."""
 
+from sctc.episode.episode import Episode
 from sctc.episode.manual import MODES, ManualConfig, ManualControl
 from sctc.episode.observation import Command, Observation, User
 from sctc.episode.run import CONTROLS, EpisodeError, EpisodeResult, resolve_task, run_episode
@@ -10,6 +11,7 @@ __all__ = [
     "MODES",
     "TASKS",
     "Command",
+    "Episode",
     "EpisodeError",
     "EpisodeResult",
     "ManualConfig",

@@ -185,6 +185,10 @@ class BoundSkill:
     def target_pose(self) -> np.ndarray:
         return self.H_prev.reshape(4, 4, order="F").copy()
 
+    def move_target(self, H: np.ndarray) -> None:
+        """Put the target at pose ``H`` (4x4 world), e.g. carried along by the wheelchair."""
+        self.H_prev[:] = _pose16(H, "target pose")
+
     def guard_values(self) -> tuple[tuple[str, ...], np.ndarray, np.ndarray]:
         """Current phase at the current target: (transition targets, fire 0/1 per
         transition, value of each compared guard expression in depth-first order)."""

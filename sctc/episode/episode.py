@@ -1,0 +1,440 @@
+"""A steppable episode: a user, a skill (or manual control), the controller stack and MuJoCo.
+
+Each 1 ms cycle (:meth:`Episode.step`): the user's command (at ``user_rate_hz``, held in
+between) -> runtime step (shared) or manual mapping -> ``ControllerStack.step`` -> simulation
+step. Perception (object poses, grasp state) updates at ``perception_rate_hz``; the log is
+written at 100 Hz. ``run_episode`` loops over it; the tablet steps it from its own thread.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import time as _time
+from collections.abc import Callable
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+
+from sctc import artifact
+from sctc.codegen import compile_skill
+from sctc.codegen.compile import CompiledSkill
+from sctc.control.whole_body import BaseCommand
+from sctc.episode.manual import MODES, ManualConfig, ManualControl
+from sctc.episode.mapping import phase_mapping
+from sctc.episode.observation import Command, Observation, User
+from sctc.episode.params import controller_params
+from sctc.episode.perception import Perception, pose_errors, pose_matrix
+from sctc.episode.record import Recorder
+from sctc.episode.start import start_at_home, start_before, start_in_hand
+from sctc.episode.tasks import TaskSpec, default_tasks
+from sctc.frontend import check_file
+from sctc.ir import ControllerParams
+from sctc.objects.db import ObjectDB, load_db
+from sctc.objects.world import World as WorldFile
+from sctc.objects.world import load_world
+from sctc.paths import skills_dir
+from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World, bind
+from sctc.sim import Simulation, SimulationWarning, is_held
+
+CONTROLS = ("shared", "manual")
+
+
+class EpisodeResult(NamedTuple):
+    success: bool
+    metrics: dict
+    log_path: Path | None  # log.npz (None without out_dir)
+    out_dir: Path | None
+    reason: str  # "success", "timeout", "abort", "safety", "simulation", "stopped", ...
+    video_path: Path | None = None
+
+
+class EpisodeError(ValueError):
+    """The task cannot run (skill does not compile, world does not fit); says what to fix."""
+
+
+def resolve_task(task: TaskSpec | str) -> TaskSpec:
+    if isinstance(task, TaskSpec):
+        return task
+    tasks = default_tasks()
+    if task not in tasks:
+        raise EpisodeError(f"unknown task {task!r}: use one of {sorted(tasks)}")
+    return tasks[task]
+
+
+def load_skill(task: TaskSpec, world: WorldFile, db: ObjectDB) -> CompiledSkill:
+    """The task's skill, compiled (a ``CompiledSkill`` is used as is)."""
+    if isinstance(task.skill, CompiledSkill):
+        return task.skill
+    path = Path(task.skill)
+    if not path.is_absolute() and not path.exists():
+        path = skills_dir() / path
+    if path.suffix == ".sctc" or path.is_dir():
+        return artifact.load(path)
+    classes = {r: world.instance(i).cls for r, i in task.binding}
+    res = check_file(path, db, instance_classes=classes)
+    if res.skill is None:
+        msgs = "; ".join(str(getattr(d, "message", d)) for d in res.diagnostics[:5])
+        raise EpisodeError(f"skill {path} does not compile: {msgs}; run `sctc check {path}`")
+    return compile_skill(res.skill)
+
+
+def _placements(world: WorldFile) -> dict[str, np.ndarray]:
+    out = {i.name: pose_matrix(i.pose) for i in world.instances}
+    out["wheelchair"] = pose_matrix(world.wheelchair)
+    return out
+
+
+class Episode:
+    """One task run, one 1 ms cycle per :meth:`step`; :meth:`finish` gives the result.
+
+    Arguments as for :func:`sctc.episode.run_episode`. Two live overrides, for the tablet:
+    ``drive`` = (forward [m/s], yaw rate [rad/s]) drives the wheelchair directly (the skill's
+    target moves with the chair, the user's channels are not applied); ``hold`` = True
+    freezes the skill (no FSM step, the target kept) and stops the base.
+    """
+
+    def __init__(
+        self,
+        task: TaskSpec | str,
+        user: User,
+        control: str = "shared",
+        seed: int = 0,
+        out_dir: str | Path | None = None,
+        max_time_s: float | None = None,
+        video: bool = False,
+        progress: Callable[[dict], None] | None = None,
+        *,
+        world: str | None = None,
+        pose_error: tuple[float, float] = (0.0, 0.0),
+        manual: ManualConfig | None = None,
+        user_rate_hz: float = 100.0,
+        perception_rate_hz: float = 100.0,
+        settle_s: float = 1.0,
+        hook: Callable[[float, Simulation], None] | None = None,
+    ) -> None:
+        task = resolve_task(task)
+        if control not in CONTROLS:
+            raise EpisodeError(f"control must be one of {CONTROLS}, got {control!r}")
+        self.task, self.user, self.control, self.seed = task, user, control, seed
+        self.out_dir = Path(out_dir) if out_dir is not None else None
+        self.progress_cb, self.hook, self.settle_s = progress, hook, settle_s
+        self.pose_error = pose_error
+        db = load_db()
+        wfile, diags = load_world(world or task.world, db)
+        if wfile is None or any(getattr(d, "severity", "") == "error" for d in diags):
+            raise EpisodeError(f"world {world or task.world!r} does not load: {diags}")
+        missing = [i for _, i in task.binding if i not in {x.name for x in wfile.instances}]
+        if missing:
+            raise EpisodeError(f"world {wfile.path} has no instances {missing}; add them")
+        self.world_file = wfile
+        skill = load_skill(task, wfile, db)
+        self.skill = skill
+        classes = {r: wfile.instance(i).cls for r, i in task.binding}
+        placements = _placements(wfile)
+        scene = wfile.scene or task.scene
+        if task.start == "in_hand":
+            held_inst = dict(task.binding)[task.in_hand[0]]
+            sim, stack = start_in_hand(scene, placements, held_inst)
+        elif task.start == "before":
+            inst = dict(task.binding)[task.binding[0][0]]
+            sim, stack = start_before(scene, placements, inst, task.start_back)
+        else:
+            sim, stack = start_at_home(scene, placements, task.arm_q)
+        self.sim, self.stack = sim, stack
+        self._n_safety0 = len(stack.safety.events)
+        stack.reset_safety()
+        self.crit = copy.deepcopy(task.criterion)
+        self.crit.bind(sim)
+        self.roles = tuple(r for r, _ in task.binding)
+        errs = (
+            pose_errors(self.roles, pose_error[0], pose_error[1], seed) if any(pose_error) else None
+        )
+        self.percept = Perception(db, dict(task.binding), classes, dict(task.tracked), errs)
+        self.held = tuple(task.in_hand)
+        self.inst_of = dict(task.binding)
+        self.timeout = float(max_time_s if max_time_s is not None else task.timeout_s)
+        self.dt = dt = sim.dt
+        user.reset(seed, task.name, control)
+
+        self.frames = sim.frames()
+        H_start = stack.commanded_pose
+        self.manual_ctl: ManualControl | None = None
+        self.rt = None
+        self._params_cache: dict[int, ControllerParams] = {}
+        if control == "shared":
+            self.rt = bind(
+                skill,
+                World(
+                    objects=self.percept.objects(self.frames),
+                    grasps=self._grasps_now(self.frames),
+                    wheelchair=sim.state().H_chair,
+                    grasped=dict.fromkeys(self.held, True),
+                ),
+                H_start,
+                RuntimeConfig(dt=dt),
+            )
+            self.phase_names = tuple(p.name for p in skill.phases)
+        else:
+            cfg = manual or ManualConfig(safety_force=task.safety_force)
+            self.manual_ctl = ManualControl(H_start, cfg, closed=bool(self.held))
+            self.phase_names = tuple(f"manual:{m}" for m in MODES)
+        self.rec = Recorder(self.phase_names)
+        self.n_channels = len(skill.channels) if control == "shared" else 3
+        self.cmd = Command((0.0,) * self.n_channels, False)
+        self.channels: tuple[float, ...] = self.cmd.channels
+        self._user_every = max(1, int(round(1.0 / (user_rate_hz * dt))))
+        self._perc_every = max(1, int(round(1.0 / (perception_rate_hz * dt))))
+        self._log_every = max(1, int(round(0.01 / dt)))
+        self._prog_every = max(1, int(round(0.5 / dt)))
+        self.phase_time: dict[str, float] = {}
+        self.effort = 0.0
+        self.max_viol = 0.0
+        self.trips = 0
+        self.reason = "timeout"
+        self.success_at: float | None = None
+        self._settle_until: float | None = None
+        self.terminal: str | None = None
+        self._t0_sim = sim.time
+        self._wall0 = _time.perf_counter()
+        self._measured = MeasuredState()
+        self.wrench = np.zeros(6)
+        self.H_tar = H_start.copy()
+        self.out = None
+        self.liquid: dict[str, float] | None = None
+        self.objects_seen: dict[str, np.ndarray] = self.percept.objects(self.frames)
+        self.phase = self.phase_names[0] if control != "shared" else self.rt.phase
+        self.phase_index = 0 if control != "shared" else self.rt.phase_index
+        self.params: ControllerParams | None = None
+        self.renderer = None
+        if video and self.out_dir is not None:
+            from sctc.episode.video import VideoWriter
+
+            self.renderer = VideoWriter(sim, self.out_dir)
+        self.steps = int(math.ceil(self.timeout / dt))
+        self.k = 0
+        self.finished = False
+        self.drive: tuple[float, float] | None = None
+        self.hold = False
+        self._H_chair_prev = sim.state().H_chair
+
+    # ------------------------------------------------------------------ helpers
+    def _grasps_now(self, fr: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        return {r: np.linalg.inv(fr["ee.tcp"]) @ fr[f"{self.inst_of[r]}.origin"] for r in self.held}
+
+    @property
+    def time(self) -> float:
+        """[s] since the episode started."""
+        return self.k * self.dt
+
+    def stop(self, reason: str) -> None:
+        """End the episode now (the next :meth:`step` returns False)."""
+        if not self.finished:
+            self.reason = reason
+            self.finished = True
+
+    def observation(self, state) -> Observation:
+        if self.control == "shared":
+            mapping, H_obs = phase_mapping(self.rt), self.rt.target_pose
+        else:
+            mapping = self.manual_ctl.mapping(state.H_chair)
+            H_obs = self.manual_ctl.H.copy()
+        return Observation(self.time, self.phase, self.phase_names, self.terminal, self.frames,
+                           self.liquid, H_obs, mapping,
+                           bool(self.out is not None and self.out.tripped), self.task.name,
+                           self.control)  # fmt: skip
+
+    # ------------------------------------------------------------------ the cycle
+    def step(self) -> bool:
+        """One control cycle; False once the episode has ended (see ``reason``)."""
+        if self.finished:
+            return False
+        if self.k >= self.steps:
+            self.finished = True
+            return False
+        try:
+            self._cycle()
+        except SimulationWarning as exc:
+            self.reason = "simulation"
+            self.rec.event(self.time, "simulation_warning", "", str(exc))
+            self.finished = True
+        if not self.finished:
+            self.k += 1
+        return not self.finished
+
+    def _cycle(self) -> None:
+        k, t, sim, stack, rec = self.k, self.time, self.sim, self.stack, self.rec
+        crit, task = self.crit, self.task
+        if k % self._perc_every == 0:
+            self.frames = sim.frames()
+            if crit is not None and task.liquid:
+                self.liquid = crit.measure(sim)  # type: ignore[attr-defined]
+        state = sim.state()
+        if k % self._user_every == 0:
+            if self.control == "shared":
+                self.phase = self.rt.phase
+            else:
+                self.phase = f"manual:{self.manual_ctl.mode}"
+            self.cmd = self.user.act(self.observation(state))
+        cmd = self.cmd
+        ch = tuple(float(np.clip(c, -1.0, 1.0)) for c in cmd.channels)
+        trigger = bool(cmd.trigger)
+        if self.drive is not None or self.hold:
+            ch, trigger = (0.0,) * len(ch), False
+        self.channels = ch
+        self.effort += math.sqrt(sum(c * c for c in ch)) * self.dt
+        if self.drive is not None and self.rt is not None:
+            # the arm rides on the chair: carry the skill's target along with it
+            dH = state.H_chair @ np.linalg.inv(self._H_chair_prev)
+            self.rt.move_target(dH @ self.rt.target_pose)
+        self._H_chair_prev = state.H_chair
+        if self.control == "shared":
+            rt = self.rt
+            if not self.hold:
+                if k % self._perc_every == 0:
+                    grasped = {r: is_held(sim.model, sim.data, self.inst_of[r]) for r in self.roles}
+                    self.objects_seen = self.percept.objects(self.frames, skip=self.held)
+                    self._measured = MeasuredState(
+                        wrench=self.wrench,
+                        objects=self.objects_seen,
+                        grasped=grasped,
+                        grasps=self._grasps_now(self.frames),
+                        wheelchair=state.H_chair,
+                    )
+                else:
+                    self._measured = MeasuredState(wrench=self.wrench)
+                r = rt.step(UserInput(ch, trigger), self._measured)
+                for e in r.events:
+                    if e.kind != "step_limited":
+                        rec.event(t, e.kind, e.phase, e.detail)
+                params = self._params_cache.get(rt.phase_index)
+                if params is None:
+                    params = controller_params(r.controller)
+                    self._params_cache[rt.phase_index] = params
+                self.H_tar = r.target_pose
+                self.phase, self.phase_index = r.phase, rt.phase_index
+                self.max_viol = max(self.max_viol, float(r.violation))
+                if r.terminal is not None and self.terminal is None:
+                    self.terminal = r.terminal
+                    rec.event(t, "terminal", self.phase, r.terminal)
+                    if r.terminal == "abort":
+                        self.stop("abort")
+                        return
+                    self._settle_until = t + self.settle_s
+            else:
+                params = self.params or controller_params(
+                    rt.skill.phases[rt.phase_index].controller
+                )
+        else:
+            mc = self.manual_ctl
+            mode0 = mc.switches
+            self.H_tar = mc.step(ch, bool(cmd.switch_mode) and not self.hold, t,
+                                 state.H_chair, self.dt)  # fmt: skip
+            if mc.switches != mode0:
+                rec.event(t, "mode_switch", f"manual:{mc.mode}", "")
+            params = mc.params()
+            self.phase_index = mc.mode_index
+            self.phase = f"manual:{mc.mode}"
+        self.params = params
+        phase = self.phase
+        self.phase_time[phase] = self.phase_time.get(phase, 0.0) + self.dt
+        out = stack.step(self.H_tar, params, state, phase=phase)
+        if self.drive is not None or self.hold:
+            v, w = self.drive if (self.drive is not None and not out.tripped) else (0.0, 0.0)
+            stack.drive_base(v, w)
+            out = out._replace(base=BaseCommand(v, w))
+        self.out = out
+        self.wrench = out.wrench
+        if out.tripped:
+            self.trips += 1
+            ev = stack.safety.events[-1] if stack.safety.events else None
+            detail = f"force {ev.force:.1f} N > {ev.threshold:.1f} N" if ev else ""
+            rec.event(t, "safety_trip", phase, detail)
+            self.stop("safety")
+            return
+        sim.apply(out)
+        sim.step()
+        if self.renderer is not None:
+            self.renderer.maybe_frame(t)
+        if k % self._log_every == 0:
+            if self.hook is not None:
+                self.hook(t, sim)
+            lq = self.liquid["in_target"] if self.liquid else float("nan")
+            u4 = (*ch[:3], *(0.0,) * (3 - len(ch[:3])), float(trigger))
+            mi = self.manual_ctl.mode_index if self.manual_ctl else -1
+            rec.row(t, self.phase_index, u4, self.H_tar, out.H_cmd, out.H_tcp, state.H_chair,
+                    out.wrench, mi, lq, bool(cmd.switch_mode))  # fmt: skip
+        if k % self._perc_every == 0 and self.success_at is None and crit.done(sim):
+            self.success_at = t
+            rec.event(t, "success", phase, "criterion met in simulation")
+            self._settle_until = min(self._settle_until or math.inf, t + self.settle_s)
+        if self._settle_until is not None and t >= self._settle_until:
+            ok = self.success_at is not None or crit.done(sim)
+            if self.success_at is None and ok:
+                self.success_at = t
+            self.stop("success" if ok else "terminal")
+            return
+        if self.progress_cb is not None and k % self._prog_every == 0:
+            self.progress_cb(
+                {
+                    "time": t,
+                    "phase": phase,
+                    "progress": crit.progress(sim),
+                    "realtime": self.realtime_factor,
+                }  # fmt: skip
+            )
+
+    @property
+    def realtime_factor(self) -> float:
+        """Simulated over wall time since the episode started."""
+        wall = max(1e-9, _time.perf_counter() - self._wall0)
+        return (self.sim.time - self._t0_sim) / wall
+
+    # ------------------------------------------------------------------ the result
+    def finish(self) -> EpisodeResult:
+        """Metrics, and with ``out_dir`` the log, events, metrics (and video) files."""
+        sim, stack, rec, crit, task = self.sim, self.stack, self.rec, self.crit, self.task
+        elapsed = sim.time - self._t0_sim
+        wall = _time.perf_counter() - self._wall0
+        reason, success_at = self.reason, self.success_at
+        if reason == "timeout" and crit.done(sim):
+            reason, success_at = "success", success_at if success_at is not None else elapsed
+        success = reason == "success"
+        for ev in stack.safety.events[self._n_safety0 :]:
+            if not any(e["kind"] == "safety_trip" for e in rec.events):
+                t_ev = ev.time - self._t0_sim
+                rec.event(t_ev, "safety_trip", ev.phase, f"force {ev.force:.1f} N")
+        metrics = {"task": task.name, "control": self.control, "seed": self.seed}
+        metrics.update(
+            success=success,
+            reason=reason,
+            completion_time_s=round(
+                success_at if success and success_at is not None else elapsed, 3
+            ),
+            phase_times_s={p: round(v, 3) for p, v in self.phase_time.items()},
+            input_effort=round(self.effort, 4),
+            mode_switches=self.manual_ctl.switches if self.manual_ctl else 0,
+            safety_trips=max(self.trips, len(stack.safety.events) - self._n_safety0),
+            max_constraint_violation=self.max_viol,
+            progress=round(float(crit.progress(sim)), 4),
+            sim_time_s=round(elapsed, 3),
+            wall_time_s=round(wall, 3),
+            realtime_factor=round(elapsed / max(wall, 1e-9), 2),
+            pose_error=list(self.pose_error),
+        )
+        if self.control == "shared":
+            metrics["final_phase"] = self.rt.phase
+            metrics["phases_visited"] = list(dict.fromkeys(
+                e["phase"] for e in rec.events if e["kind"] == "phase_entered"))  # fmt: skip
+        if task.liquid:
+            lq = crit.measure(sim)  # type: ignore[attr-defined]
+            metrics["liquid_in_target_fraction"] = round(lq["in_target"], 4)
+            metrics["liquid_spilled_fraction"] = round(lq["spilled"], 4)
+            metrics["liquid_in_source_fraction"] = round(lq["in_source"], 4)
+        log_path = video_path = None
+        if self.out_dir is not None:
+            if self.renderer is not None:
+                video_path = self.renderer.close()
+            log_path = rec.write(self.out_dir, metrics)
+        return EpisodeResult(success, metrics, log_path, self.out_dir, reason, video_path)
