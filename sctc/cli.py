@@ -303,9 +303,11 @@ def _register_optional(sub) -> None:
     """Commands whose implementation lives in other packages (runtime, simulation)."""
     try:
         from sctc import commands
+        from sctc.tablet import cli as tablet_cli
     except ImportError:
         return
     commands.register(sub)
+    tablet_cli.register(sub)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -39,6 +39,34 @@ from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World, bind
 from sctc.sim import Simulation, SimulationWarning, is_held
 
 CONTROLS = ("shared", "manual")
+DRIVE_ACCEL = (0.6, 1.5)  # [m/s^2], [rad/s^2]: a directly driven chair ramps at most this fast
+
+
+class BaseOverride:
+    """The chair driven from outside the skill: ``drive`` (forward [m/s], yaw rate [rad/s]),
+    or stopped while ``hold``; ramped within :data:`DRIVE_ACCEL` from whatever the
+    whole-body law was doing, and zero on a safety trip."""
+
+    def __init__(self) -> None:
+        self.now = (0.0, 0.0)
+        self.active = False
+
+    def apply(self, out, stack, drive, hold: bool, dt: float):
+        if drive is None and not hold and not self.active:
+            return out
+        if not self.active:
+            self.now = (out.base.forward, out.base.yaw_rate)
+            self.active = True
+        want = drive if (drive is not None and not hold) else (0.0, 0.0)
+        self.now = tuple(  # type: ignore[assignment]
+            v + max(-a * dt, min(a * dt, t - v)) for v, t, a in zip(self.now, want, DRIVE_ACCEL)
+        )
+        if out.tripped:
+            self.now = (0.0, 0.0)
+        if drive is None and not hold and self.now == (0.0, 0.0):
+            self.active = False  # back to the whole-body law
+        stack.drive_base(*self.now)
+        return out._replace(base=BaseCommand(*self.now))
 
 
 class EpisodeResult(NamedTuple):
@@ -217,6 +245,7 @@ class Episode:
         self.finished = False
         self.drive: tuple[float, float] | None = None
         self.hold = False
+        self._base = BaseOverride()
         self._H_chair_prev = sim.state().H_chair
 
     # ------------------------------------------------------------------ helpers
@@ -340,10 +369,7 @@ class Episode:
         phase = self.phase
         self.phase_time[phase] = self.phase_time.get(phase, 0.0) + self.dt
         out = stack.step(self.H_tar, params, state, phase=phase)
-        if self.drive is not None or self.hold:
-            v, w = self.drive if (self.drive is not None and not out.tripped) else (0.0, 0.0)
-            stack.drive_base(v, w)
-            out = out._replace(base=BaseCommand(v, w))
+        out = self._base.apply(out, stack, self.drive, self.hold, self.dt)
         self.out = out
         self.wrench = out.wrench
         if out.tripped:
