@@ -124,6 +124,12 @@ def run_bench(
         s = scenes_section(quick, progress)
         if s is not None:
             result["scenes"] = s
+    if "tablet" in sections:
+        if progress:
+            progress("tablet")
+        from sctc.tablet.bench import tablet_bench
+
+        result["tablet"] = tablet_bench(quick)
     result["machine"] = {"python": sys.version.split()[0], "quick": quick}
     return result
 
@@ -158,4 +164,13 @@ def format_table(result: dict) -> str:
             lines.append(f"scenes.{name:8s} {e['realtime_factor']:.1f}x real time")
         else:
             lines.append(f"scenes.{name:8s} {e}")
+    tb = result.get("tablet")
+    if tb:
+        a, w, p = tb["alone"], tb["watched"], tb["paced"]
+        lines.append(
+            f"tablet    loop cycle p50 {a['cycle_us']['p50']:.0f} us alone, "
+            f"{w['cycle_us']['p50']:.0f} us with {w['clients']} tabs; slowdown "
+            f"{tb['slowdown']:.3f}x; updates {tb['update_hz_min']} Hz per tab (target ≥ 10); "
+            f"paced: {p['late_chunks']} late 10 ms chunks, {tb['paced_update_hz_min']} Hz"
+        )
     return "\n".join(lines)

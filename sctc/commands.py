@@ -12,7 +12,9 @@ def cmd_bench(args) -> int:
     from sctc.bench import format_table, run_bench
 
     sections = (
-        tuple(args.only.split(",")) if args.only else ("frontend", "skills", "controller", "scenes")
+        tuple(args.only.split(","))
+        if args.only
+        else ("frontend", "skills", "controller", "scenes", "tablet")
     )
 
     def progress(msg: str) -> None:
@@ -286,6 +288,8 @@ def register(sub) -> None:
     c.add_argument("--json", action="store_true", help="print the results as JSON")
     c.add_argument("--quick", action="store_true", help="short runs (a smoke test)")
     c.add_argument(
-        "--only", metavar="SECTIONS", help="comma-separated: frontend, skills, controller, scenes"
+        "--only",
+        metavar="SECTIONS",
+        help="comma-separated: frontend, skills, controller, scenes, tablet",
     )
     c.set_defaults(fn=cmd_bench)

@@ -45,3 +45,13 @@ def test_bench_quick_frontend_and_skills():
             assert key in e, (name, key)
         assert set(e["step_us"]) == {"p50", "p99"}
         assert e["max_violation"] <= 1e-6, (name, e["max_violation"])
+
+
+def test_bench_quick_tablet():
+    from sctc.tablet.bench import tablet_bench
+
+    r = tablet_bench(quick=True, clients=2)
+    for k in ("alone", "watched", "paced"):
+        assert r[k]["cycle_us"]["p50"] > 0 and r[k]["wall_s"] > 0
+    assert r["slowdown"] > 0
+    assert r["update_hz_min"] > 0 and r["watched"]["message_bytes"] > 100

@@ -9,7 +9,11 @@ import time
 def cmd_tablet(args) -> int:
     from sctc.objects.world import resolve_world_path
     from sctc.tablet import start_tablet
+    from sctc.tablet.loop import SWITCH_INTERVAL_S
 
+    # the server's thread gets the interpreter within 0.5 ms instead of 5 ms: the control
+    # loop's cycles are not held up behind a page update (see `sctc bench --only tablet`)
+    sys.setswitchinterval(SWITCH_INTERVAL_S)
     world = args.world or "kitchen"
     if not resolve_world_path(world).exists():
         print(f"sctc tablet: error: no world file {world!r}; give a path or a bundled world "

@@ -17,17 +17,20 @@ import numpy as np
 
 from sctc.tablet.session import Tablet
 
+SWITCH_INTERVAL_S = 0.0005  # [s] `sctc tablet` lets threads swap the interpreter this often
 CHUNK = 10  # cycles between pacing checks (10 ms of simulated time)
 MAX_LAG_S = 0.25  # [s] behind by more than this: give up catching up, restart the clock
 
 
 class ControlLoop(threading.Thread):
-    def __init__(self, tablet: Tablet, speed: float = 1.0, publish_hz: float = 20.0) -> None:
+    def __init__(self, tablet: Tablet, speed: float = 1.0, publish_hz: float = 20.0,
+                 history: int = 2000) -> None:  # fmt: skip
         super().__init__(name="sctc-control", daemon=True)
         self.tablet = tablet
         self.speed = float(speed)
         self.publish_period = 1.0 / publish_hz
-        self.cycle_ns: deque[int] = deque(maxlen=2000)
+        self.cycle_ns: deque[int] = deque(maxlen=history)
+        self.late_chunks = 0  # paced: 10-cycle chunks that ended behind the wall clock
         self.publish_ns: deque[int] = deque(maxlen=200)
         self.cycles = 0
         self.latest: dict | None = None
@@ -89,6 +92,8 @@ class ControlLoop(threading.Thread):
                     ahead = seg_cycles * robot.dt / self.speed - (now - seg_wall)
                     if ahead > 0:
                         time.sleep(ahead)
+                    elif ahead < -0.002:
+                        self.late_chunks += 1
                     elif ahead < -MAX_LAG_S:
                         seg_wall, seg_cycles = now, 0
         except Exception as e:  # noqa: BLE001 - shown on the page; the server keeps serving

@@ -140,3 +140,25 @@ def test_the_task_list_follows_the_world_file(tmp_path):
     os.utime(src, (1e9, 1e9))  # a different mtime, whatever the clock's resolution
     assert tb.reload_world()
     assert not any(t.skill == "pour_water" for t in tb.tasks)
+
+
+class _Device:
+    """A device on the robot's computer: its mode button is the head switch."""
+
+    def __init__(self):
+        self.presses = [False, True, False, True, False]
+
+    def reset(self, *a):
+        pass
+
+    def act(self, obs):
+        from sctc.episode import Command
+
+        sw = self.presses.pop(0) if self.presses else False
+        return Command((0.0, 0.0, 0.0), False, sw)
+
+
+def test_a_device_button_is_the_head_switch(drawer):
+    drawer.device_user = _Device()
+    run(drawer, 0.06)  # the input is read every 10 ms
+    assert drawer.device == "tablet"  # two presses: arm -> wheelchair -> tablet

@@ -1,0 +1,116 @@
+"""What the tablet costs the control loop: ``sctc bench --only tablet``.
+
+The same episode (open drawer with a simulated spacemouse user, the loop unpaced) is run
+for the same simulated time twice: with no tab watching, and with ``clients`` WebSocket
+clients receiving every update (in this process, so their decoding competes with the loop
+for the interpreter: a worst case; a browser is another process). Reported: cycle time
+percentiles [us], wall time of the window, the slowdown, and the update rate each client got.
+Then the loop is paced to real time with the clients on, and its late 10 ms chunks counted.
+"""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+
+import numpy as np
+
+from sctc.tablet.loop import SWITCH_INTERVAL_S
+
+
+def _clients(url: str, n: int, stop: threading.Event, counts: list) -> list[threading.Thread]:
+    from websockets.sync.client import connect
+
+    def run(i: int) -> None:
+        with connect(url) as ws:
+            while not stop.is_set():
+                try:
+                    raw = ws.recv(timeout=0.5)
+                except TimeoutError:
+                    continue
+                msg = json.loads(raw)
+                if msg.get("type") == "state":
+                    counts[i][0] += 1
+                    counts[i][1] += len(raw)
+
+    ths = [threading.Thread(target=run, args=(i,), daemon=True) for i in range(n)]
+    for t in ths:
+        t.start()
+    return ths
+
+
+def _window(world: str, skill: str, sim_s: float, n_clients: int, speed: float,
+            rate_hz: float) -> dict:  # fmt: skip
+    from sctc.tablet import start_tablet
+
+    h = start_tablet(world, port=0, user="spacemouse", speed=speed, rate_hz=rate_hz)
+    h.loop.cycle_ns = type(h.loop.cycle_ns)(maxlen=int(sim_s * 1000) + 100)
+    stop = threading.Event()
+    counts = [[0, 0] for _ in range(n_clients)]
+    try:
+        ths = _clients(h.url.replace("http://", "ws://") + "live", n_clients, stop, counts)
+        deadline = time.monotonic() + 60
+        while not h.tablet.tasks and time.monotonic() < deadline:
+            time.sleep(0.05)
+        h.tablet.pending = next(t for t in h.tablet.tasks if t.skill == skill)
+        while h.tablet.status != "running" and time.monotonic() < deadline:
+            time.sleep(0.01)
+        c0, w0 = h.loop.cycles, time.perf_counter()
+        h.loop.cycle_ns.clear()
+        late0 = h.loop.late_chunks
+        for c in counts:
+            c[:] = [0, 0]
+        while h.loop.cycles < c0 + sim_s * 1000 and time.monotonic() < deadline + 120:
+            time.sleep(0.005)
+        wall = time.perf_counter() - w0
+        got = [c[0] / wall for c in counts]
+        size = [c[1] / max(1, c[0]) for c in counts]
+        us = np.asarray(h.loop.cycle_ns, dtype=float) / 1e3
+        out = {
+            "clients": n_clients,
+            "sim_s": sim_s,
+            "wall_s": round(wall, 3),
+            "cycle_us": {
+                "p50": round(float(np.percentile(us, 50)), 1),
+                "p99": round(float(np.percentile(us, 99)), 1),
+            },  # fmt: skip
+            "publish_us_p50": h.loop.stats()["publish_us_p50"],
+            "late_chunks": h.loop.late_chunks - late0,
+        }
+        if n_clients:
+            out["update_hz_min"] = round(min(got), 1)
+            out["message_bytes"] = round(float(np.mean(size)))
+        stop.set()
+        for t in ths:
+            t.join(2)
+        return out
+    finally:
+        h.close()
+
+
+def tablet_bench(quick: bool = False, clients: int = 3, rate_hz: float = 20.0) -> dict:
+    import sys
+
+    sim_s = 1.5 if quick else 5.0
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(SWITCH_INTERVAL_S)  # as `sctc tablet` runs
+    try:
+        return _bench(sim_s, clients, rate_hz)
+    finally:
+        sys.setswitchinterval(old)
+
+
+def _bench(sim_s: float, clients: int, rate_hz: float) -> dict:
+    _window("drawer", "open_drawer", 0.5, 0, 0.0, rate_hz)  # warm-up: first compile, caches
+    alone = _window("drawer", "open_drawer", sim_s, 0, 0.0, rate_hz)
+    watched = _window("drawer", "open_drawer", sim_s, clients, 0.0, rate_hz)
+    paced = _window("drawer", "open_drawer", sim_s, clients, 1.0, rate_hz)
+    return {
+        "alone": alone,
+        "watched": watched,
+        "paced": paced,
+        "slowdown": round(watched["wall_s"] / alone["wall_s"], 3),
+        "update_hz_min": watched.get("update_hz_min"),
+        "paced_update_hz_min": paced.get("update_hz_min"),
+    }
