@@ -304,7 +304,9 @@ def _register_optional(sub) -> None:
     try:
         from sctc import commands
         from sctc.tablet import cli as tablet_cli
-    except ImportError:
+    except ImportError as e:  # a broken install: say so rather than hide the commands
+        print(f"sctc: warning: run, demo, study, bench and tablet are unavailable: {e}; "
+              "reinstall with `pip install sctc`", file=sys.stderr)  # fmt: skip
         return
     commands.register(sub)
     tablet_cli.register(sub)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import os
 import subprocess
+import sys
 import sysconfig
 import venv
 from pathlib import Path
@@ -26,6 +27,7 @@ def test_wheel_install_compiles_bundled_skill(tmp_path: Path):
         check=True,
     ).stdout.strip()
     deps = {sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]}
+    deps |= {p for p in sys.path if "site-packages" in p}  # e.g. cmeel's prefix (proxsuite, pin)
     (Path(site) / "zz_test_deps.pth").write_text("\n".join(sorted(deps)) + "\n")
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH",)}
     r = subprocess.run(
@@ -64,3 +66,26 @@ def test_wheel_install_compiles_bundled_skill(tmp_path: Path):
         [str(sctc), "tasks", "kitchen"], capture_output=True, text=True, cwd=elsewhere, env=env
     )
     assert r.returncode == 0 and "pour_water" in r.stdout, r.stderr
+    # the tablet's page ships in the wheel and is served from it
+    p = subprocess.Popen(
+        [str(sctc), "tablet", "--port", "0", "--world", "drawer"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        cwd=elsewhere,
+        env=env,
+    )
+    try:
+        line = p.stdout.readline()
+        if "serving http://127.0.0.1:" not in line:
+            p.wait(10)
+            raise AssertionError((line, p.returncode, p.stderr.read()))
+        url = line.split("serving ", 1)[1].split()[0]
+        import urllib.request
+
+        page = urllib.request.urlopen(url, timeout=10).read().decode()
+        assert "<title>sctc tablet</title>" in page
+        assert b"new WebSocket" in urllib.request.urlopen(url + "app.js", timeout=10).read()
+    finally:
+        p.terminate()
+        p.wait(10)
