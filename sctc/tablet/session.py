@@ -151,6 +151,7 @@ class Tablet:
         self.result: dict | None = None
         self.robot: Episode | IdleRobot | None = None
         self.rejected = 0
+        self.last_input: tuple[tuple[float, ...], bool] = ((0.0, 0.0, 0.0), False)
         self.log: deque[str] = deque(maxlen=8)
         self.reload_world()
 
@@ -267,6 +268,7 @@ class Tablet:
         the command for the skill (zero unless the input drives the arm)."""
         raw = self._raw(obs)
         ch = tuple(raw.channels) + (0.0,) * (3 - len(raw.channels))
+        self.last_input = (ch[:3], bool(raw.trigger))
         with self.lock:
             if raw.switch_mode and not self._prev_switch:
                 self._set_device(DEVICES[(DEVICES.index(self.device) + 1) % len(DEVICES)])
@@ -420,9 +422,11 @@ class Tablet:
         snap["t"] = round(r.time, 3)
         snap["chair"] = [round(float(H[0, 3]), 3), round(float(H[1, 3]), 3),
                          round(math.degrees(math.atan2(H[1, 0], H[0, 0])), 1)]  # fmt: skip
+        raw, trig = self.last_input
+        snap["channels"] = [round(float(c), 3) for c in raw]  # the user's signals
+        snap["trigger"] = trig
         ch = list(r.channels) + [0.0] * 3
-        snap["channels"] = [round(float(c), 3) for c in ch[:3]]
-        snap["trigger"] = bool(getattr(r, "cmd", Command(())).trigger) and self.device == "arm"
+        snap["to_skill"] = [round(float(c), 3) for c in ch[:3]]  # zero unless on the arm
         out = r.out
         force = float(np.linalg.norm(out.wrench[:3])) if out is not None else 0.0
         thr = float(r.params.safety_force) if r.params is not None else 0.0

@@ -121,6 +121,8 @@ function showState(s) {
   const ch = s.channels || [0, 0, 0];
   ["#x1", "#x2", "#x3"].forEach((id, i) => bar($(id), ch[i]));
   $("#trigger").classList.toggle("on", !!s.trigger);
+  $("#routed").textContent = `the input drives the ${s.device}` +
+    (s.hold ? " — holding: the robot waits for resume" : "");
   const sf = s.safety || { force: 0, threshold: 0, tripped: false };
   $("#safety").dataset.tripped = String(sf.tripped);
   const frac = sf.threshold > 0 ? Math.min(1, sf.force / sf.threshold) : 0;
