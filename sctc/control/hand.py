@@ -49,6 +49,9 @@ TORQUE_LIMITS = np.array([_SEGMENT_LIMITS[n.split("_")[1]] for n in HAND_ACTUATE
 @dataclass(frozen=True)
 class HandConfig:
     damping: float = 0.02  # [N*m*s/rad]
+    # the joint targets move towards a new configuration at most this fast, so fingers close
+    # in about half a second instead of slamming shut ([A], no published figure)
+    target_rate: float = 3.0  # [rad/s]
 
 
 class HandController:

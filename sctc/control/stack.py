@@ -117,6 +117,8 @@ class ControllerStack:
         self._q_null_default = ARM_HOME.copy()
         self._started = False
         self._obs_fresh = True
+        self._hand_now: np.ndarray | None = None  # ramped hand joint targets [rad]
+        self._hand_goal = np.zeros(len(HAND_ACTUATED))
 
     # ------------------------------------------------------------------ lifecycle
     def reset(self, state: RobotState) -> np.ndarray:
@@ -129,6 +131,7 @@ class ControllerStack:
         self._set_base(0.0, 0.0)
         self._heading = None
         self._params = None
+        self._hand_now = None
         self.safety.reset()
         self._q_null_default = state.q[_ARM].copy()
         self._law.args[8][:] = self._q_null_default
@@ -196,7 +199,11 @@ class ControllerStack:
         wb[WB.index("hold")] = float(b.hold_heading)
         wb[WB.index("px")], wb[WB.index("py")] = box_lever(b, self.wb_cfg)
         qt, k = self.hand.targets(params.hand, state.q[_HAND_IDX])
-        a[13][30:45], a[13][45:60] = qt, k
+        self._hand_goal = qt
+        if self._hand_now is None:  # the first phase: start from where the fingers are
+            self._hand_now = np.array(state.q[_HAND_IDX], dtype=float)
+        a[13][30:45] = self._hand_now
+        a[13][45:60] = k
         self._params = params
 
     # ------------------------------------------------------------------ control
@@ -234,6 +241,11 @@ class ControllerStack:
         else:
             self._heading = None
         h = a[13]
+        hn, hg = self._hand_now, self._hand_goal
+        if hn is not None and not np.array_equal(hn, hg):
+            step = self.hand.cfg.target_rate * self.dt
+            hn += np.clip(hg - hn, -step, step)
+            h[30:45] = hn
         h[0:15] = q[_HAND_IDX]
         h[15:30] = v[_HAND_IDX]
         h[60:75] = g[_HAND_IDX]

@@ -46,8 +46,9 @@ def rotation(axis: np.ndarray, angle: float) -> np.ndarray:
 def pose_errors(
     roles: tuple[str, ...], position_m: float, angle_rad: float, seed: int
 ) -> dict[str, np.ndarray]:
-    """A constant error per role (4x4, applied about the object origin): ``position_m`` [m]
-    in a random direction and ``angle_rad`` [rad] about a random axis, drawn from ``seed``."""
+    """A constant error per role (4x4, applied to the tracked frame's pose, about that frame:
+    a drawer's handle, not the floor under the cabinet): ``position_m`` [m] in a random
+    direction and ``angle_rad`` [rad] about a random axis, drawn from ``seed``."""
     rng = np.random.default_rng(seed + 7919)
     out = {}
     for r in roles:
@@ -91,11 +92,12 @@ class Perception:
         for role, site in self._site.items():
             if role in skip:
                 continue
-            H = frames[site] @ self._inv[role]
+            Hs = frames[site]
             E = self.errors.get(role)
-            if E is not None:
-                H = H.copy()
-                H[:3, :3] = E[:3, :3] @ H[:3, :3]
-                H[:3, 3] += E[:3, 3]
+            if E is not None:  # the error is in the pose of what the camera tracks
+                Hs = Hs.copy()
+                Hs[:3, :3] = E[:3, :3] @ Hs[:3, :3]
+                Hs[:3, 3] += E[:3, 3]
+            H = Hs @ self._inv[role]
             out[role] = H
         return out
