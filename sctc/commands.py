@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -231,6 +232,11 @@ def cmd_study(args) -> int:
         progress=print_progress,
         max_time_s=args.max_time,
         out_dir=args.out,
+        pose_error=(
+            (args.pose_error[0] / 100.0, math.radians(args.pose_error[1]))
+            if args.pose_error
+            else (0.0, 0.0)
+        ),
     )
     if args.json:
         print(
@@ -281,6 +287,13 @@ def register(sub) -> None:
     c.add_argument("--seed", type=int, default=0)
     c.add_argument("--max-time", type=float, metavar="S")
     c.add_argument("--out", metavar="DIR", help="keep every trial's files here")
+    c.add_argument(
+        "--pose-error",
+        type=float,
+        nargs=2,
+        metavar=("CM", "DEG"),
+        help="perception error on every object pose, in every trial",
+    )
     c.add_argument("--json", action="store_true")
     c.set_defaults(fn=cmd_study)
 

@@ -45,6 +45,7 @@ class Trial(NamedTuple):
     seed: int
     max_time_s: float | None = None
     out_dir: str | None = None
+    pose_error: tuple[float, float] = (0.0, 0.0)  # perception error: [m], [rad]
 
 
 def plan(
@@ -55,6 +56,7 @@ def plan(
     seed: int = 0,
     max_time_s: float | None = None,
     out_dir: str | Path | None = None,
+    pose_error: tuple[float, float] = (0.0, 0.0),
 ) -> list[Trial]:
     """The study's trials: seeds ``seed .. seed + trials - 1`` for every (task, control,
     profile), the same seeds across conditions so that they pair up."""
@@ -76,7 +78,8 @@ def plan(
                     d = None
                     if out_dir is not None:
                         d = str(Path(out_dir) / task / control / prof / f"seed{seed + i}")
-                    out.append(Trial(task, control, prof, seed + i, max_time_s, d))
+                    out.append(Trial(task, control, prof, seed + i, max_time_s, d,
+                                     tuple(pose_error)))  # fmt: skip
     return out
 
 
@@ -92,10 +95,12 @@ def run_trial(trial: Trial) -> dict:
         if trial.out_dir is None:
             with tempfile.TemporaryDirectory(prefix="sctc-study-") as d:
                 res = run_episode(trial.task, user, trial.control, trial.seed, d,
-                                  max_time_s=trial.max_time_s)  # fmt: skip
+                                  max_time_s=trial.max_time_s,
+                                  pose_error=trial.pose_error)  # fmt: skip
         else:
             res = run_episode(trial.task, user, trial.control, trial.seed, trial.out_dir,
-                              max_time_s=trial.max_time_s)  # fmt: skip
+                              max_time_s=trial.max_time_s,
+                              pose_error=trial.pose_error)  # fmt: skip
         m = res.metrics
         rec.update(
             success=bool(res.success),
@@ -177,12 +182,14 @@ def run_study(
     progress: ProgressFn | None = None,
     max_time_s: float | None = None,
     out_dir: str | Path | None = None,
+    pose_error: tuple[float, float] = (0.0, 0.0),
 ) -> dict:
     """Run the study; returns :func:`aggregate`'s dict plus ``"trials"`` (every record),
     ``"config"`` and ``"paper"``. ``progress(done, total, record)`` is called after each trial.
     ``workers``: local processes (``1``: in this process). ``max_time_s`` [s] caps each
-    episode (default: the task's timeout). ``out_dir``: keep each episode's files there."""
-    todo = plan(tasks, trials, profiles, controls, seed, max_time_s, out_dir)
+    episode (default: the task's timeout). ``out_dir``: keep each episode's files there.
+    ``pose_error``: perception error on every object, (position [m], angle [rad])."""
+    todo = plan(tasks, trials, profiles, controls, seed, max_time_s, out_dir, pose_error)
     records: list[dict] = []
     if workers <= 1:
         for t in todo:

@@ -74,3 +74,10 @@ def test_shared_pour_episode_runs(profile, tmp_path):
     a, b = np.load(res.log_path), np.load(again.log_path)
     for k in ("user", "target_pos", "meas_pos"):
         assert np.array_equal(a[k], b[k]), k
+
+
+def test_plan_carries_the_perception_error():
+    from sctc.study import plan
+
+    trials = plan(("open_drawer",), 2, ("semg",), ("shared",), pose_error=(0.02, 0.087))
+    assert [t.pose_error for t in trials] == [(0.02, 0.087)] * 2
