@@ -24,6 +24,7 @@ from sctc.episode.observation import Observation
 from sctc.episode.perception import pose_matrix
 from sctc.episode.start import start_at_home
 from sctc.frontend import check_file
+from sctc.sim import is_grasped
 from sctc.objects.db import load_db
 from sctc.objects.world import World, load_world, resolve_world_path
 from sctc.tablet.protocol import DEVICES, Message
@@ -452,6 +453,11 @@ class Tablet:
                 objs[inst] = (_pose_json(Hp) if Hp is not None else base) | {
                     "role": role, "held": held}  # fmt: skip
         snap["objects"] = objs
+        snap["in_hand"] = [n for n, o in objs.items() if o.get("held")] + [
+            i.name for i in (self.world.instances if self.world else ())
+            if i.name not in objs or not objs[i.name].get("held")
+            if is_grasped(sim.model, sim.data, i.name)
+        ]  # fmt: skip
         return snap
 
 

@@ -70,6 +70,7 @@ def test_choose_pour_water_and_watch_the_phases(browser, kitchen, tmp_path):
         page.locator("#fsm .current[data-phase=pour]")).wait_for(timeout=60_000)  # fmt: skip
     assert page.locator("#objects tr[data-object=mug]").count() == 1
     assert "in hand" in page.locator("#objects tr[data-object=thermos]").inner_text()
+    page.locator("#tasks li[data-skill=pour_water][data-ready=true]").wait_for(timeout=10_000)
     bars = "[...document.querySelectorAll('#signals .bar i')]"
     page.wait_for_function(f"{bars}.some(e => parseFloat(e.style.width) > 0)", timeout=30_000)
     shot = tmp_path / "tablet.png"

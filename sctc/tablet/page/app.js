@@ -96,7 +96,16 @@ function showState(s) {
   $("#resume").hidden = !(mine && s.hold);
   $("#stop").hidden = !(mine && running);
   $("#reset").hidden = !(mine && s.safety && s.safety.tripped && !running);
+  const inHand = new Set(s.in_hand || []);
   for (const li of document.querySelectorAll("#tasks li")) {
+    const t = state.tasks[Number(li.dataset.index)];
+    const needs = li.querySelector(".needs");
+    if (t && needs) {
+      const ready = t.needs_in_hand.every((n) => inHand.has(n));
+      needs.textContent = ready ? `${t.needs_in_hand.join(", ")} in hand: ready`
+                                : `after grasping ${t.needs_in_hand.join(", ")}`;
+      li.dataset.ready = String(ready);
+    }
     li.classList.toggle("selected", Number(li.dataset.index) === s.selection);
     li.classList.toggle("running", running && li.dataset.id === s.task);
   }
