@@ -24,9 +24,9 @@ from sctc.episode.observation import Observation
 from sctc.episode.perception import pose_matrix
 from sctc.episode.start import start_at_home
 from sctc.frontend import check_file
-from sctc.sim import is_grasped
 from sctc.objects.db import load_db
 from sctc.objects.world import World, load_world, resolve_world_path
+from sctc.sim import is_grasped
 from sctc.tablet.protocol import DEVICES, Message
 from sctc.tablet.tasks import TaskEntry, task_entries
 from sctc.tablet.words import phase_words, subject
