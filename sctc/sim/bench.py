@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 
-from sctc.control.spatial import exp3
+from sctc.control.spatial import skew
 from sctc.control.stack import ControllerStack
 from sctc.ir import ControllerParams, HandCommand
 from sctc.sim.runner import run_closed_loop
@@ -71,12 +71,18 @@ def _liquid_bench(seconds: float) -> dict[str, float]:
         f = sim.frames()
         return np.linalg.inv(f["ee.tcp"]) @ f["thermos.origin"]
 
+    # tilt about the approach axis: exp3(a * axis) = I + sin(a) K + (1 - cos(a)) K^2 with K the
+    # skew matrix of the unit axis (Rodrigues), precomputed to keep the timed loop lean
+    K = skew(G[:3, 2])
+    RG, KG, K2G = G[:3, :3], K @ G[:3, :3], K @ K @ G[:3, :3]
+
     def target(t: float, _state) -> np.ndarray:
         s = t - t_start
+        ramp = min(1.0, s / 2.0)
+        a = math.radians(40.0) * ramp * math.sin(0.8 * s)  # [rad]
         H = G.copy()
-        a = math.radians(40.0) * min(1.0, s / 2.0) * math.sin(0.8 * s)
-        H[:3, :3] = exp3(G[:3, 2] * a) @ G[:3, :3]  # tilt about the approach axis
-        H[2, 3] += 0.08 * min(1.0, s / 2.0)
+        H[:3, :3] = RG + math.sin(a) * KG + (1.0 - math.cos(a)) * K2G
+        H[2, 3] += 0.08 * ramp  # [m]
         return H
 
     R0 = rel()

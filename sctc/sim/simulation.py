@@ -40,6 +40,15 @@ class Simulation:
         self._arm_dof = self.index.dof[nb : nb + 7]
         if self.model.opt.timestep <= 0:
             raise ValueError("model timestep must be > 0")
+        # Views into MjData's fixed buffers, made once: every attribute access of the
+        # bindings builds a new array, and state()/apply() run at every 1 ms step.
+        d, ix = self.data, self.index
+        self._qpos, self._qvel, self._ctrl = d.qpos, d.qvel, d.ctrl
+        self._qfrc_act, self._sensor = d.qfrc_actuator, d.sensordata
+        self._chair_xpos = d.site_xpos[ix.chair_site]
+        self._chair_xmat = d.site_xmat[ix.chair_site].reshape(3, 3)
+        self._arm_tau_slot = slice(nb, nb + len(ix.arm_torque_sensor))
+        self._yaw_adr = int(ix.qpos[2])
 
     @property
     def dt(self) -> float:
@@ -51,16 +60,13 @@ class Simulation:
 
     def state(self) -> RobotState:
         """Measured state: joint positions, velocities, torques (arm: torque sensors)."""
-        d, ix = self.data, self.index
-        tau = d.qfrc_actuator[ix.dof].copy()
-        tau[3:10] = d.sensordata[ix.arm_torque_sensor]
-        return RobotState(
-            d.time,
-            d.qpos[ix.qpos].copy(),
-            d.qvel[ix.dof].copy(),
-            tau,
-            site_pose(self.model, d, ix.chair_site),
-        )
+        ix = self.index
+        tau = self._qfrc_act[ix.dof]  # fancy indexing copies
+        tau[self._arm_tau_slot] = self._sensor[ix.arm_torque_sensor]
+        H = np.eye(4)
+        H[:3, :3] = self._chair_xmat
+        H[:3, 3] = self._chair_xpos
+        return RobotState(self.data.time, self._qpos[ix.qpos], self._qvel[ix.dof], tau, H)
 
     def wrist_wrench(self) -> WristWrench:
         s, ix = self.data.sensordata, self.index
@@ -69,16 +75,16 @@ class Simulation:
 
     def apply(self, out: StackOutput) -> None:
         """Write arm and hand torques and the base command into ``data.ctrl``."""
-        d, ix = self.data, self.index
-        d.ctrl[ix.arm_act] = out.arm_torque
-        d.ctrl[ix.hand_act] = out.hand_torque
+        ix, ctrl = self.index, self._ctrl
+        ctrl[ix.arm_act] = out.arm_torque
+        ctrl[ix.hand_act] = out.hand_torque
         self.drive(out.base.forward, out.base.yaw_rate)
 
     def drive(self, forward: float, yaw_rate: float) -> None:
         """Non-holonomic base command: forward speed [m/s] and yaw rate [rad/s]."""
-        d, ix = self.data, self.index
-        yaw = d.qpos[ix.qpos[2]]
-        d.ctrl[ix.base_act] = (forward * math.cos(yaw), forward * math.sin(yaw), yaw_rate)
+        yaw = self._qpos[self._yaw_adr]
+        vx, vy = forward * math.cos(yaw), forward * math.sin(yaw)
+        self._ctrl[self.index.base_act] = (vx, vy, yaw_rate)
 
     def step(self, n: int = 1) -> None:
         """Advance ``n`` physics steps; raises ``SimulationWarning`` on any MuJoCo warning."""

@@ -62,6 +62,11 @@ def test_kitchen_liquid_and_contact_settings():
     liquid = [i for i in range(m.nbody) if m.body(i).name.startswith("thermos_liquid")]
     assert len(liquid) >= 50
     assert all(m.geom_size[m.body_geomadr[i]][0] <= 0.006 for i in liquid)
+    # listed along the thermos's y axis, which keeps the fill-in of MuJoCo's sparse Newton
+    # factorization (reverse dof order) low: a step with the liquid moving costs ~25 % less
+    H = frame_poses(m, sc.data)["thermos.origin"]
+    y = ((sc.data.xpos[liquid] - H[:3, 3]) @ H[:3, :3])[:, 1]
+    assert np.all(np.diff(y) >= 0.0)
     assert m.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
     assert m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC and m.opt.impratio >= 5
     assert m.neq == 5  # only the finger couplings: no weld or attachment shortcut
