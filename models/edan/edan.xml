@@ -41,13 +41,15 @@
   <worldbody>
     <body name="base_x" childclass="edan">
       <inertial pos="0 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>
-      <joint name="base_x" type="slide" axis="1 0 0"/>
+      <!-- frictionloss: the wheels' grip and the drive's brake; the chair stands still under
+           the arm's push (up to 250 N, 60 N*m) unless the drive moves it -->
+      <joint name="base_x" type="slide" axis="1 0 0" frictionloss="250"/>
       <body name="base_y">
         <inertial pos="0 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>
-        <joint name="base_y" type="slide" axis="0 1 0"/>
+        <joint name="base_y" type="slide" axis="0 1 0" frictionloss="250"/>
         <body name="wheelchair">
           <inertial pos="-0.05 0 0.35" mass="148" diaginertia="9.5 16.5 19.5"/>
-          <joint name="base_yaw" type="hinge" axis="0 0 1"/>
+          <joint name="base_yaw" type="hinge" axis="0 0 1" frictionloss="60"/>
           <site name="wheelchair.origin" size="0.02"/>
           <geom name="chassis" type="box" pos="0 0 0.26" size="0.55 0.325 0.14" rgba="0.2 0.2 0.22 1"/>
           <geom name="seat" type="box" pos="-0.05 0 0.47" size="0.24 0.24 0.05" rgba="0.1 0.1 0.45 1"/>
@@ -231,9 +233,9 @@
   </equality>
 
   <actuator>
-    <velocity name="base_x" joint="base_x" kv="30000" ctrlrange="-3 3" forcerange="-6000 6000"/>
-    <velocity name="base_y" joint="base_y" kv="30000" ctrlrange="-3 3" forcerange="-6000 6000"/>
-    <velocity name="base_yaw" joint="base_yaw" kv="8000" ctrlrange="-2 2" forcerange="-2000 2000"/>
+    <velocity name="base_x" joint="base_x" kv="300000" ctrlrange="-3 3" forcerange="-6000 6000"/>
+    <velocity name="base_y" joint="base_y" kv="300000" ctrlrange="-3 3" forcerange="-6000 6000"/>
+    <velocity name="base_yaw" joint="base_yaw" kv="50000" ctrlrange="-2 2" forcerange="-2000 2000"/>
     <motor name="arm_j1" joint="arm_j1" ctrlrange="-176 176"/>
     <motor name="arm_j2" joint="arm_j2" ctrlrange="-176 176"/>
     <motor name="arm_j3" joint="arm_j3" ctrlrange="-100 100"/>

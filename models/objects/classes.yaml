@@ -70,22 +70,23 @@ door:
   is: handle
   doc: A hinged door leaf that opens away from the approach side; origin on the hinge axis at
     floor level, x normal to the closed leaf pointing the way it opens, y along the leaf from
-    its free edge to the hinge, z up. It turns with the leaf (sites of models/scenes/door.xml).
+    the hinge to its free edge, z up. It turns with the leaf (sites of models/scenes/door.xml).
   properties: {width_m: 0.744, height_m: 2.0}
   frames:
     hinge: {}  # the hinge axis, z up
-    handle: {xyz: [-0.067, -0.64, 1.0]}
-    grasp: {xyz: [-0.093, -0.64, 0.945], rpy: [3.1415927, -1.5707963, 0]}
+    handle: {xyz: [-0.067, 0.64, 1.0]}
+    grasp: {xyz: [-0.093, 0.64, 0.945], rpy: [3.1415927, -1.5707963, 0]}
 
 doorway:
   is: object
   doc: The opening a door closes; origin on the hinge axis at floor level, x the passage
-    direction, y along the opening towards the hinge, z up (the closed door's frame). It does
+    direction, y along the opening away from the hinge, z up (the closed door's frame). It does
     not move.
   properties: {width_m: 0.76}
   frames:
-    passage: {xyz: [-0.02, -0.38, 0]}
-    beyond: {xyz: [1.0, -0.38, 0]}
+    passage: {xyz: [-0.02, 0.38, 0]}
+    beyond: {xyz: [1.0, 0.38, 0]}
+    hinge: {xyz: [0, 0, 1.0]}  # the hinge axis at handle height, z up (what perception tracks)
 
 wheelchair:
   doc: EDAN's power wheelchair; origin at floor level in the chair's centre, x forward, z up.

@@ -402,8 +402,9 @@ def _dead_axes(p: ir.Phase, compiled, sample: Sample) -> list[Diagnostic]:
     return out
 
 
-def _undriven_translations(p: ir.Phase, sample: Sample, null: np.ndarray,
-                           channels: list[np.ndarray]) -> list[Diagnostic]:
+def _undriven_translations(
+    p: ir.Phase, sample: Sample, null: np.ndarray, channels: list[np.ndarray]
+) -> list[Diagnostic]:
     """Translations along the wheelchair's axes that the hard constraints leave free and that
     no channel moves at all: the user cannot correct the target along them."""
     if not channels:
@@ -416,10 +417,15 @@ def _undriven_translations(p: ir.Phase, sample: Sample, null: np.ndarray,
             continue  # a hard constraint holds this translation
         if max(abs(float(a @ v)) for v in channels) > 1e-6:
             continue  # some channel moves the target along it
-        out.append(warning(
-            "undriven-axis", f"in phase `{p.name}`, the constraints leave the {name} "
-            "translation free but no input channel moves the target along it", p.span,
-            "map a channel to it (scaled down if it should move little), or constrain it"))
+        out.append(
+            warning(
+                "undriven-axis",
+                f"in phase `{p.name}`, the constraints leave the {name} "
+                "translation free but no input channel moves the target along it",
+                p.span,
+                "map a channel to it (scaled down if it should move little), or constrain it",
+            )
+        )
     return out
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 import numpy as np
@@ -45,7 +46,7 @@ def start_before(
     G = _grasp_frame(scene, placements, instance)
     pre = G.copy()
     pre[:3, 3] -= back * G[:3, 2]
-    q = _ik(robot, pre, instance)
+    q = _ik(robot, pre, instance, placements)
     sim = Simulation(load_scene(scene, dict(placements), arm_q=q))
     stack = ControllerStack(robot)
     stack.reset(sim.state())
@@ -60,8 +61,22 @@ def _grasp_frame(scene: str, placements: Mapping[str, np.ndarray], instance: str
     return frames[key]
 
 
-def _ik(robot: RobotModel, H: np.ndarray, instance: str) -> np.ndarray:
+def _chair_q(placements: Mapping[str, np.ndarray]) -> np.ndarray:
+    """The base joints (x, y, yaw) of the world's wheelchair pose (origin if not placed), as
+    ``load_scene`` sets them."""
+    H = placements.get("wheelchair")
+    if H is None:
+        return np.zeros(3)
+    H = np.asarray(H, dtype=float)
+    return np.array([H[0, 3], H[1, 3], math.atan2(H[1, 0], H[0, 0])])
+
+
+def _ik(
+    robot: RobotModel, H: np.ndarray, instance: str, placements: Mapping[str, np.ndarray]
+) -> np.ndarray:
+    """Arm posture putting the tcp at ``H`` (world) with the chair where the world puts it."""
     q0 = np.zeros(robot.nv)
+    q0[robot.base] = _chair_q(placements)
     q0[robot.arm] = ARM_HOME
     ik = solve_ik(robot, H, q0, restarts=40)
     if not ik.converged:
@@ -90,7 +105,8 @@ def start_in_hand(
     G = _grasp_frame(scene, placements, instance)
     pre = G.copy()
     pre[:3, 3] -= APPROACH_BACK * G[:3, 2]
-    sim = Simulation(load_scene(scene, dict(placements), arm_q=_ik(robot, pre, instance)))
+    q = _ik(robot, pre, instance, placements)
+    sim = Simulation(load_scene(scene, dict(placements), arm_q=q))
     stack = ControllerStack(robot)
     stack.reset(sim.state())
     _run(sim, stack, G, ControllerParams(safety_force=80.0), approach_s)

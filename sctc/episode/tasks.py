@@ -182,7 +182,9 @@ def default_tasks() -> dict[str, TaskSpec]:
             timeout_s=150.0,
             start="before",
             start_back=0.2,
-            tracked=(("door", "hinge"),),
+            # what a camera sees: the handle and the frame's hinge at the arm's height (a 5 deg
+            # error about a floor-level site would move the perceived handle by 10 cm)
+            tracked=(("door", "handle"), ("doorway", "hinge")),
             safety_force=60.0,
         ),
     }

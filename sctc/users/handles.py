@@ -123,16 +123,17 @@ class OpenDrawer(_Handle):
 
 
 class OpenDoor(_Handle):
-    """Reach the door handle, press to grasp, push forward until the door stands open, then
-    drive forward through the doorway, at ``speed`` [m/s]; waits while the hand trails its
-    target along the push by more than ``max_lag`` [m]."""
+    """Reach the door handle, press to grasp, push the door open (the hand moving the way the
+    leaf swings, along its normal; phases ``push`` and ``press``) until the skill drives, then
+    drive forward through the doorway, pushing at ``speed`` and driving at ``drive_speed``
+    [m/s]; waits while the hand trails its target by more than ``max_lag`` [m]."""
 
     inst = "door"
     grasp_rpy = (0.0, 0.0, 0.0)
 
-    def __init__(self, tol=0.015, speed=0.05, max_lag=0.03):
+    def __init__(self, tol=0.015, speed=0.08, drive_speed=0.12, max_lag=0.03):
         super().__init__(tol)
-        self.speed, self.max_lag = speed, max_lag
+        self.speed, self.drive_speed, self.max_lag = speed, drive_speed, max_lag
 
     def __call__(self, obs, gain_pos: float, gain_rot: float) -> Intent:
         F = obs.frames
@@ -140,8 +141,15 @@ class OpenDoor(_Handle):
         phase = obs.phase if obs.control != "manual" else ("push" if self._held else "approach")
         if phase == "approach":
             return self._reach(obs, gain_pos, gain_rot)
-        if phase in ("push", "drive"):
+        if phase in ("push", "press") or (phase != "drive" and obs.control == "manual"):
+            # push the door open: the hand moves the way the leaf swings (its normal)
+            out = frame(F, "door.origin")[:3, 0].copy()
+            out[2] = 0.0
+            out /= np.linalg.norm(out)
+            v = Z if lag(obs, out) > self.max_lag else out * self.speed
+            return Intent(H[:3, 3], v, Z, pos_err=1.0)
+        if phase == "drive":  # drive forward through the doorway
             fwd = frame(F, "wheelchair.origin")[:3, 0]
-            v = Z if lag(obs, fwd) > self.max_lag else fwd * self.speed
+            v = Z if lag(obs, fwd) > self.max_lag else fwd * self.drive_speed
             return Intent(H[:3, 3], v, Z, pos_err=1.0)
         return Intent(H[:3, 3], Z, Z)

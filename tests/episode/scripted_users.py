@@ -109,8 +109,8 @@ class ScriptedUser:
                 tw[:3] = _toward(p, G, vmax=0.08)
                 near = np.linalg.norm(G - p) < 0.012
                 return Command(_channels(M, tw, slice(0, 3)), near and self._pulse(t))
-            if obs.phase == "push":
-                tw[:3] = 0.08 * f["door.origin"][:3, 0]  # along the leaf's normal: open it
+            if obs.phase in ("push", "press"):
+                tw[:3] = 0.04 * f["door.origin"][:3, 0]  # along the leaf's normal: open it
                 return Command(_channels(M, tw, slice(0, 3)), False)
             if obs.phase == "drive":
                 return Command((1.0,) + (0.0,) * (n - 1), False)

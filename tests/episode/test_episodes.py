@@ -50,12 +50,20 @@ def test_open_drawer_succeeds(tmp_path):
 
 
 def test_open_door_reaches_the_push(tmp_path):
-    r = run_episode("open_door", ScriptedUser(), seed=0, out_dir=tmp_path, max_time_s=6.0)
+    angle = []
+
+    def hook(t, sim):
+        angle.append(float(sim.data.qpos[sim.model.joint("door_hinge").qposadr[0]]))
+
+    from sctc.users.factory import make_user
+
+    r = run_episode("open_door", make_user("spacemouse", 0), seed=0, out_dir=tmp_path,
+                    max_time_s=8.0, hook=hook)  # fmt: skip
     m, log, events = _check_files(tmp_path)
     entered = [e["phase"] for e in events if e["kind"] == "phase_entered"]
-    assert entered[:2] == ["grasp", "push"], entered
-    assert m["progress"] > 0.1  # the door is opening
-    assert r.metrics is not None
+    assert entered[:3] == ["grasp", "push", "release"], entered  # the handle, then the leaf
+    assert max(angle) > 0.15  # the door is opening
+    assert m["safety_trips"] == 0 and r.metrics is not None
 
 
 class _Still:

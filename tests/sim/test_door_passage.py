@@ -18,6 +18,10 @@ def test_chair_follows_through_the_door_holding_its_heading():
     hinge = m.joint("door_hinge")
     m.jnt_stiffness[hinge.id] = 0.0  # the door is held open (by the skill, in practice)
     d.qpos[hinge.qposadr[0]] = 1.65
+    # the open leaf lies along the arm's side, where the skill's hand holds it; this test is
+    # about the chair and the frame, so the tucked arm may pass through the leaf
+    for g in ("door_leaf", "door_handle"):
+        m.geom_conaffinity[m.geom(g).id] = 0
     mujoco.mj_forward(m, d)
     stack = ControllerStack()
     H0 = stack.reset(sim.state())
@@ -42,3 +46,27 @@ def test_chair_follows_through_the_door_holding_its_heading():
     assert abs(yaw_of(chair[:3, :3])) < 5e-3 and abs(chair[1, 3]) < 0.02
     assert not touched, touched
     assert not out.tripped and not np.any(d.warning.number)
+
+
+def test_chair_stands_still_under_the_arms_push_and_still_drives():
+    """A real chair's wheels do not slide sideways under a 50 N push: the base holds its pose
+    when not commanded (joint friction), and the drive still tracks its commands."""
+    sim = Simulation(load_scene("door"))
+    m, d, ix = sim.model, sim.data, sim.index
+    stack = ControllerStack()
+    H0 = stack.reset(sim.state())
+    params = ControllerParams()
+    body = m.body("wheelchair").id
+    q0 = d.qpos[ix.qpos[:3]].copy()
+    for _ in range(5000):  # 50 N sideways and 30 N*m about z, as the arm pushing a leaf
+        sim.apply(stack.step(H0, params, sim.state()))
+        d.xfrc_applied[body] = (0, 50.0, 0, 0, 0, 30.0)
+        sim.step()
+    drift = d.qpos[ix.qpos[:3]] - q0
+    assert abs(drift[0]) < 1e-4 and abs(drift[1]) < 1e-4 and abs(drift[2]) < 1e-4, drift
+    d.xfrc_applied[body] = 0.0
+    for cmd, k in (((0.1, 0.0), 0), ((0.0, 0.1), 2)):  # forward [m/s], yaw rate [rad/s]
+        for _ in range(1000):
+            sim.drive(*cmd)
+            sim.step()
+        assert abs(d.qvel[ix.dof[k]] - cmd[k // 2]) < 0.02 * cmd[k // 2], (cmd, d.qvel[ix.dof[:3]])
