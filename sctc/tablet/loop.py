@@ -9,6 +9,7 @@ costs with and without watchers.
 
 from __future__ import annotations
 
+import itertools
 import threading
 import time
 from collections import deque
@@ -42,8 +43,9 @@ class ControlLoop(threading.Thread):
         self._halt.set()
 
     def stats(self) -> dict:
-        c = np.asarray(self.cycle_ns, dtype=float) / 1e3
-        p = np.asarray(self.publish_ns, dtype=float) / 1e3
+        # the last second of cycles is enough for the page (and keeps publishing cheap)
+        c = np.fromiter(itertools.islice(reversed(self.cycle_ns), 1000), float) / 1e3
+        p = np.fromiter(itertools.islice(reversed(self.publish_ns), 50), float) / 1e3
         rt = 0.0
         if len(self._rt) >= 2:
             (w0, n0), (w1, n1) = self._rt[0], self._rt[-1]

@@ -453,11 +453,11 @@ class Tablet:
                 objs[inst] = (_pose_json(Hp) if Hp is not None else base) | {
                     "role": role, "held": held}  # fmt: skip
         snap["objects"] = objs
-        snap["in_hand"] = [n for n, o in objs.items() if o.get("held")] + [
-            i.name for i in (self.world.instances if self.world else ())
-            if i.name not in objs or not objs[i.name].get("held")
-            if is_grasped(sim.model, sim.data, i.name)
-        ]  # fmt: skip
+        needed = {n for t in self.tasks for n in t.needs_in_hand}  # only what the list asks
+        snap["in_hand"] = sorted(
+            n for n in needed
+            if objs.get(n, {}).get("held") or is_grasped(sim.model, sim.data, n)
+        )  # fmt: skip
         return snap
 
 
