@@ -183,11 +183,7 @@ def cmd_run(args) -> int:
         return 1
     out = Path(args.out or f"runs/{task.name}-{args.control}-{args.seed}")
     out.mkdir(parents=True, exist_ok=True)
-    err = (
-        (args.pose_error[0] / 100.0, args.pose_error[1] * 3.141592653589793 / 180.0)
-        if args.pose_error
-        else (0.0, 0.0)
-    )
+    err = _pose_error(args)
     return _run(
         task,
         args.user,
@@ -232,11 +228,7 @@ def cmd_study(args) -> int:
         progress=print_progress,
         max_time_s=args.max_time,
         out_dir=args.out,
-        pose_error=(
-            (args.pose_error[0] / 100.0, math.radians(args.pose_error[1]))
-            if args.pose_error
-            else (0.0, 0.0)
-        ),
+        pose_error=_pose_error(args),
     )
     if args.json:
         print(
@@ -245,6 +237,17 @@ def cmd_study(args) -> int:
     else:
         print(format_table(result))
     return 0
+
+
+def _add_pose_error(c, help_: str) -> None:
+    c.add_argument("--pose-error", type=float, nargs=2, metavar=("CM", "DEG"), help=help_)
+
+
+def _pose_error(args) -> tuple[float, float]:
+    """``--pose-error CM DEG`` as (position [m], angle [rad])."""
+    if not args.pose_error:
+        return (0.0, 0.0)
+    return (args.pose_error[0] / 100.0, math.radians(args.pose_error[1]))
 
 
 def register(sub) -> None:
@@ -263,13 +266,7 @@ def register(sub) -> None:
     c.add_argument("--video", action="store_true", help="record a video (needs MUJOCO_GL=egl)")
     c.add_argument("--out", metavar="DIR", help="where to write the log, metrics and report")
     c.add_argument("--max-time", type=float, metavar="S", help="simulated time limit [s]")
-    c.add_argument(
-        "--pose-error",
-        type=float,
-        nargs=2,
-        metavar=("CM", "DEG"),
-        help="perception error on every object pose",
-    )
+    _add_pose_error(c, "perception error on every object pose")
     c.set_defaults(fn=cmd_run)
 
     c = sub.add_parser("demo", help="pour water in the kitchen with a simulated user")
@@ -287,13 +284,7 @@ def register(sub) -> None:
     c.add_argument("--seed", type=int, default=0)
     c.add_argument("--max-time", type=float, metavar="S")
     c.add_argument("--out", metavar="DIR", help="keep every trial's files here")
-    c.add_argument(
-        "--pose-error",
-        type=float,
-        nargs=2,
-        metavar=("CM", "DEG"),
-        help="perception error on every object pose, in every trial",
-    )
+    _add_pose_error(c, "perception error on every object pose, in every trial")
     c.add_argument("--json", action="store_true")
     c.set_defaults(fn=cmd_study)
 
