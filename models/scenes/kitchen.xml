@@ -3,6 +3,9 @@
   50 small spheres (5 to 6 mm radius, 35 cm^3 in all), and a mug. Object frames are sites
   named <instance>.<frame> (see models/edan/README.md). Bodies named thermos_* (the liquid)
   move with the thermos when the scene is assembled with placements (sctc.sim.load_scene).
+  sctc.sim.load_scene splits the liquid off into a model of its own, stepped at 2 ms on a
+  second thread and coupled to this one every 10 ms (sctc/sim/liquid.py); written here, it is
+  one model, and `load_scene(..., cosim_liquid=False)` keeps it so.
 -->
 <mujoco model="kitchen">
   <include file="../edan/scene.xml"/>
@@ -97,8 +100,9 @@
     <!-- the liquid: 50 spheres, placed as they settle in the thermos (on its base), listed
          from the thermos's -y side to its +y side. MuJoCo factors the Newton Hessian in
          reverse dof order, so the liquid's dofs, last, go first: against an unsorted list this
-         order cuts the fill-in by 30 % and the flops 2.4x (a step with the liquid moving costs
-         about 25 % less), and the mug and thermos, which touch many spheres, go after them -->
+         order cuts the fill-in by 30 % and the flops 2.4x (a step of the coupled model with the
+         liquid moving costs about 25 % less), and the mug and thermos, which touch many
+         spheres, go after them -->
     <body name="thermos_liquid00" pos="0.82888 -0.29934 0.89632"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0051"/></body>
     <body name="thermos_liquid01" pos="0.82779 -0.30872 0.89134"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0056"/></body>
     <body name="thermos_liquid02" pos="0.82717 -0.29048 0.90224"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="slide" axis="0 0 1"/><geom class="liquid" size="0.0057"/></body>

@@ -94,19 +94,20 @@ def start_in_hand(
     hand: HandCommand = POWER_GRASP,
     approach_s: float = 1.2,
     close_s: float = 1.2,
+    cosim_liquid: bool = True,
 ) -> tuple[Simulation, ControllerStack]:
     """EDAN holding ``instance`` by its ``<instance>.grasp`` site, through contact only.
 
     The arm starts (by IK) 6 cm back from the grasp frame, moves in with the controller
     stack, and the hand closes; no weld or equality is added. Raises ``StartError`` if the
-    object is not held afterwards.
+    object is not held afterwards. ``cosim_liquid``: see ``load_scene``.
     """
     robot = RobotModel()
     G = _grasp_frame(scene, placements, instance)
     pre = G.copy()
     pre[:3, 3] -= APPROACH_BACK * G[:3, 2]
     q = _ik(robot, pre, instance, placements)
-    sim = Simulation(load_scene(scene, dict(placements), arm_q=q))
+    sim = Simulation(load_scene(scene, dict(placements), arm_q=q, cosim_liquid=cosim_liquid))
     stack = ControllerStack(robot)
     stack.reset(sim.state())
     _run(sim, stack, G, ControllerParams(safety_force=80.0), approach_s)

@@ -16,18 +16,21 @@ from sctc.sim.simulation import Simulation
 
 
 def _timed(sim, stack, seconds, params, target) -> dict[str, float]:
-    ncon0 = 0
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     res = run_closed_loop(sim, stack, seconds, params, target)
-    wall = time.perf_counter() - t0
-    ncon0 = int(sim.data.ncon)
-    return {
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    out = {
         "realtime_factor": res.sim_time / wall,
         "sim_seconds": res.sim_time,
         "wall_seconds": wall,
         "us_per_step": wall / res.steps * 1e6,
-        "contacts": ncon0,
+        "contacts": int(sim.data.ncon),
     }
+    if sim.liquid is not None:  # the liquid steps on a second thread: CPU time of both
+        out["cpu_seconds"] = cpu
+        out["realtime_factor_one_core"] = res.sim_time / cpu
+        out["liquid_contacts"] = int(sim.liquid.ch.Ld.ncon)
+    return out
 
 
 def scene_bench(name: str, seconds: float = 10.0, warmup: float = 0.3) -> dict:
@@ -39,7 +42,10 @@ def scene_bench(name: str, seconds: float = 10.0, warmup: float = 0.3) -> dict:
     simulated time (caches, resting objects falling asleep) are not timed. For the kitchen,
     ``liquid_moving`` also times EDAN holding the thermos (grasped by contact) while it tilts
     it back and forth by up to 40 deg, so the liquid moves all the time; ``slip_m`` [m] is
-    how far the thermos moved in the hand meanwhile.
+    how far the thermos moved in the hand meanwhile. The liquid is co-simulated on a second
+    thread (``sctc.sim.liquid``): ``realtime_factor_one_core`` counts the CPU time of both
+    threads, and ``liquid_moving_coupled`` times the same motion with the liquid kept in the
+    robot's model (one thread, coupled at every step), for comparison.
     """
     sim = Simulation(load_scene(name))
     stack = ControllerStack()
@@ -56,13 +62,14 @@ def scene_bench(name: str, seconds: float = 10.0, warmup: float = 0.3) -> dict:
     out: dict = _timed(sim, stack, seconds, params, target)
     if name == "kitchen":
         out["liquid_moving"] = _liquid_bench(seconds)
+        out["liquid_moving_coupled"] = _liquid_bench(seconds, cosim=False)
     return out
 
 
-def _liquid_bench(seconds: float) -> dict[str, float]:
+def _liquid_bench(seconds: float, cosim: bool = True) -> dict[str, float]:
     from sctc.episode.start import start_in_hand  # the contact grasp start condition
 
-    sim, stack = start_in_hand("kitchen", {}, "thermos")
+    sim, stack = start_in_hand("kitchen", {}, "thermos", cosim_liquid=cosim)
     hold = ControllerParams(safety_force=80.0, hand=HandCommand("power", stiffness=1.0))
     G = stack.commanded_pose
     t_start = sim.time

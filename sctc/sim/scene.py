@@ -10,6 +10,7 @@ import mujoco
 import numpy as np
 
 from sctc.paths import models_dir
+from sctc.sim.liquid import LiquidModel, compile_liquid, split_liquid
 from sctc.sim.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS, RobotIndex, robot_index
 
 SCENES: tuple[str, ...] = ("edan", "kitchen", "drawer", "door")
@@ -33,6 +34,7 @@ class Scene:
     data: mujoco.MjData
     index: RobotIndex
     instances: tuple[str, ...]  # object instances (bodies with an ``<instance>.origin`` site)
+    liquid: LiquidModel | None = None  # the liquid's own model, co-simulated (sctc.sim.liquid)
 
 
 def _quat(R: np.ndarray) -> np.ndarray:
@@ -69,6 +71,7 @@ def load_scene(
     name: str,
     placements: dict[str, np.ndarray] | None = None,
     arm_q: np.ndarray | None = None,
+    cosim_liquid: bool = True,
 ) -> Scene:
     """Compile scene ``name`` with EDAN at home.
 
@@ -96,7 +99,9 @@ def load_scene(
         for bname, body in top.items():
             if bname.startswith(inst + "_"):
                 _set_body_pose(body, delta @ _compiled_pose(default, bname))
+    liq = split_liquid(spec) if cosim_liquid else None
     model = spec.compile()
+    liquid = compile_liquid(liq) if liq is not None else None
     data = mujoco.MjData(model)
     index = robot_index(model)
     q_arm = ARM_HOME if arm_q is None else np.asarray(arm_q, dtype=float)
@@ -117,4 +122,4 @@ def load_scene(
             if model.site(i).name.endswith(".origin") and model.site(i).name != "wheelchair.origin"
         )
     )
-    return Scene(name, model, data, index, instances)
+    return Scene(name, model, data, index, instances, liquid)

@@ -9,6 +9,7 @@ import mujoco
 import numpy as np
 
 from sctc.sim.frames import frame_poses, site_pose
+from sctc.sim.liquid import LiquidCosim
 from sctc.sim.robot import BASE_JOINTS
 from sctc.sim.scene import Scene
 from sctc.sim.state import RobotState
@@ -49,6 +50,9 @@ class Simulation:
         self._chair_xmat = d.site_xmat[ix.chair_site].reshape(3, 3)
         self._arm_tau_slot = slice(nb, nb + len(ix.arm_torque_sensor))
         self._yaw_adr = int(ix.qpos[2])
+        self.liquid = (
+            LiquidCosim(scene.liquid, self.model, self.data) if scene.liquid is not None else None
+        )
 
     @property
     def dt(self) -> float:
@@ -88,11 +92,18 @@ class Simulation:
 
     def step(self, n: int = 1) -> None:
         """Advance ``n`` physics steps; raises ``SimulationWarning`` on any MuJoCo warning."""
-        mujoco.mj_step(self.model, self.data, n)
+        if self.liquid is None:
+            mujoco.mj_step(self.model, self.data, n)
+        else:
+            for _ in range(n):
+                mujoco.mj_step(self.model, self.data)
+                self.liquid.after_step()
         self.check_warnings()
 
     def check_warnings(self) -> None:
         counts = self.data.warning.number
+        if self.liquid is not None:
+            counts = counts + self.liquid.warnings
         if counts.any():
             bad = [f"{_WARNINGS.get(i, i)} (x{n})" for i, n in enumerate(counts) if n > 0]
             raise SimulationWarning(

@@ -63,7 +63,8 @@ def test_kitchen_liquid_and_contact_settings():
     assert len(liquid) >= 50
     assert all(m.geom_size[m.body_geomadr[i]][0] <= 0.006 for i in liquid)
     # listed along the thermos's y axis, which keeps the fill-in of MuJoCo's sparse Newton
-    # factorization (reverse dof order) low: a step with the liquid moving costs ~25 % less
+    # factorization (reverse dof order) low: a step of the coupled model (cosim_liquid=False)
+    # with the liquid moving costs ~25 % less
     H = frame_poses(m, sc.data)["thermos.origin"]
     y = ((sc.data.xpos[liquid] - H[:3, 3]) @ H[:3, :3])[:, 1]
     assert np.all(np.diff(y) >= 0.0)

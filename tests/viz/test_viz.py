@@ -87,7 +87,7 @@ def test_html_is_self_contained(tmp_path):
     text = out.read_text()
     assert "<svg" in text
     assert not re.search(r'(src|href)="(https?:)?//', text)  # nothing fetched from the net
-    assert "normalized_scalar(x1, x2, along = grasped.tip.x, scale = 2)" in text  # the source
+    assert "normalized_scalar(x1, x2, along = tip_goal.x, scale = 2)" in text  # the source
     for phase in ("lift", "carry", "tilt", "pour", "done"):
         assert f'id="table-{phase}"' in text
     assert "tip_goal.pitch ≤ 22.9 deg" in text  # Listing 2, in words

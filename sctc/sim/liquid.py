@@ -1,0 +1,272 @@
+"""The kitchen's liquid, co-simulated in a MuJoCo model of its own on a second thread.
+
+The liquid's 50 spheres cost more than the rest of the kitchen together (about 220 us of
+contact solving per 1 ms step, see models/edan/README.md). They are split off into a model
+that holds the spheres, the objects they can touch (the containers, the table, the floor)
+and nothing of the robot, and that model steps at ``LIQUID_DT`` on a worker thread while the
+main model steps the robot and the objects:
+
+- the containers (the scene's free bodies) are mocap bodies in the liquid model, driven
+  along the main model's trajectory of them, sampled at every liquid step;
+- the spheres are mocap bodies without collision in the main model, placed where the liquid
+  model has them (they are drawn, counted and logged from there);
+- the liquid's net contact wrench on each container (MuJoCo ``contact`` sensors) is applied
+  to it in the main model (``xfrc_applied``): its weight, its sloshing.
+
+The two exchange every ``BLOCK_STEPS`` main steps, pipelined: the liquid steps block j while
+the robot steps block j + 1, so the liquid runs ``BLOCK_STEPS`` to ``2 * BLOCK_STEPS`` ms
+behind, and its wrench reaches the containers as late. The exchange is a fixed schedule, so
+a run is as reproducible as before. The spheres no longer touch the robot (in the pour they
+never did: the spout faces away from the palm).
+"""
+
+from __future__ import annotations
+
+import threading
+import weakref
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+LIQUID_DT = 0.002  # [s] the liquid model's step (its contacts' time constant is 4 ms)
+BLOCK_STEPS = 10  # main-model steps per exchange [1 ms each]
+# A block is skipped while the liquid rests: the containers stayed within STILL_M [m] (and
+# their quaternions as close) of where the liquid last saw them, and no sphere moved faster
+# than STILL_V [m/s] at the end of the last block. MuJoCo's sleeping does this in a single
+# model; here the mocap containers, set at every step, keep the spheres awake (at rest they
+# cost 160 us per ms).
+STILL_M = 1e-5
+STILL_V = 1e-3
+_CTRL = int(mujoco.mjtState.mjSTATE_MOCAP_POS | mujoco.mjtState.mjSTATE_MOCAP_QUAT)
+_STATE = int(mujoco.mjtState.mjSTATE_FULLPHYSICS)
+
+
+def liquid_body_names(spec: mujoco.MjSpec) -> list[str]:
+    """Top-level bodies ``<instance>_liquid*`` of ``spec``."""
+    return [b.name for b in spec.worldbody.bodies if "_liquid" in b.name]
+
+
+# contact sensor parameters (mjSENS_CONTACT intprm): the data fields, the reduction
+_DATA_FORCE_TORQUE_POS = sum(
+    1 << int(f)
+    for f in (
+        mujoco.mjtConDataField.mjCONDATA_FORCE,
+        mujoco.mjtConDataField.mjCONDATA_TORQUE,
+        mujoco.mjtConDataField.mjCONDATA_POS,
+    )
+)
+_REDUCE_NETFORCE = 3  # the net wrench of all matching contacts, in the world frame
+
+
+def split_liquid(spec: mujoco.MjSpec, liquid_dt: float = LIQUID_DT) -> mujoco.MjSpec | None:
+    """Split ``spec``'s liquid off (in place) and return the liquid model's spec.
+
+    ``spec`` keeps the spheres as collision-free mocap bodies. The returned spec holds the
+    spheres, the object instances (top-level bodies with an ``<name>.origin`` site; those with
+    a free joint become mocap bodies), the world's geoms, and one net-force contact sensor per
+    driven body. ``None`` when the scene has no liquid.
+    """
+    names = liquid_body_names(spec)
+    if not names:
+        return None
+    liq = spec.copy()
+    keep = set(names)
+    for b in liq.worldbody.bodies:
+        if any(s.name == f"{b.name}.origin" for s in b.sites):
+            keep.add(b.name)
+    for kind in ("actuators", "sensors", "tendons", "equalities", "excludes", "pairs", "keys"):
+        for el in list(getattr(liq, kind)):
+            liq.delete(el)
+    for b in list(liq.worldbody.bodies):
+        if b.name not in keep:
+            liq.delete(b)
+    for b in liq.worldbody.bodies:
+        if b.name in names:
+            continue
+        free = [j for j in b.joints if j.type == mujoco.mjtJoint.mjJNT_FREE]
+        if free:
+            for j in free:
+                liq.delete(j)
+            b.mocap = True
+            liq.add_sensor(
+                type=mujoco.mjtSensor.mjSENS_CONTACT,
+                name=f"liquid_on_{b.name}",
+                objtype=mujoco.mjtObj.mjOBJ_UNKNOWN,
+                reftype=mujoco.mjtObj.mjOBJ_BODY,
+                refname=b.name,
+                intprm=[_DATA_FORCE_TORQUE_POS, _REDUCE_NETFORCE, 1],
+            )
+    liq.option.timestep = liquid_dt
+    liq.option.solver = mujoco.mjtSolver.mjSOL_CG
+    for n in names:
+        body = spec.body(n)
+        for j in list(body.joints):
+            spec.delete(j)
+        body.mocap = True
+        for g in body.geoms:
+            g.contype = 0
+            g.conaffinity = 0
+    return liq
+
+
+@dataclass(frozen=True)
+class LiquidModel:
+    """The liquid's model, compiled."""
+
+    model: mujoco.MjModel
+    spheres: tuple[str, ...]  # liquid body names (mocap bodies in the main model)
+    driven: tuple[str, ...]  # bodies free in the main model, mocap in the liquid model
+
+
+def compile_liquid(liq: mujoco.MjSpec) -> LiquidModel:
+    model = liq.compile()
+    spheres = tuple(liquid_body_names(liq))
+    driven = tuple(b.name for b in liq.worldbody.bodies if b.mocap and b.name not in spheres)
+    return LiquidModel(model, spheres, driven)
+
+
+class _Channel:
+    """What the main thread and the liquid's worker share: buffers, events, the stop flag."""
+
+    def __init__(self, L: mujoco.MjModel, n_liquid: int) -> None:
+        self.L, self.Ld = L, mujoco.MjData(L)
+        self.ctrl = np.zeros((2, 1, n_liquid, 7 * L.nmocap))  # double-buffered mocap paths
+        self.buf = 0  # the buffer the worker steps along
+        self.state = np.zeros(mujoco.mj_stateSize(L, _STATE))
+        self.out_state = np.zeros((1, n_liquid, self.state.size))
+        self.out_sens = np.zeros((1, n_liquid, L.nsensordata))
+        self.go, self.done = threading.Event(), threading.Event()
+        self.stop = False
+        self.error: BaseException | None = None
+        self.thread: threading.Thread | None = None
+
+    def start(self) -> None:
+        self.thread = threading.Thread(
+            target=_worker, args=(self,), daemon=True, name="sctc-liquid"
+        )
+        self.thread.start()
+
+    def shutdown(self) -> None:
+        """Stop the worker and wait for it (it is idle or finishing one block)."""
+        self.stop = True
+        self.go.set()
+        if self.thread is not None and self.thread is not threading.current_thread():
+            self.thread.join()
+        self.thread = None
+
+
+def _worker(ch: _Channel) -> None:
+    while True:
+        ch.go.wait()
+        ch.go.clear()
+        if ch.stop:
+            return
+        try:
+            ch.Ld.warning.number[:] = 0
+            rollout.rollout(
+                ch.L,
+                ch.Ld,
+                ch.state,
+                ch.ctrl[ch.buf],
+                control_spec=_CTRL,
+                state=ch.out_state,
+                sensordata=ch.out_sens,
+                initial_warmstart=ch.Ld.qacc_warmstart.copy(),
+            )
+            ch.state[:] = ch.out_state[0, -1]
+        except BaseException as exc:  # noqa: BLE001 - handed to the main thread
+            ch.error = exc
+        ch.done.set()
+
+
+class LiquidCosim:
+    """Steps a ``LiquidModel`` beside a main model and exchanges with it (see module doc)."""
+
+    def __init__(self, lm: LiquidModel, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        L = lm.model
+        ratio = L.opt.timestep / model.opt.timestep
+        self.sub = int(round(ratio))
+        if abs(ratio - self.sub) > 1e-9 or BLOCK_STEPS % self.sub:
+            raise ValueError("the liquid's step must divide a block of main-model steps")
+        self.lm, self.data = lm, data
+        self.ch = ch = _Channel(L, BLOCK_STEPS // self.sub)
+        self._drv_main = np.array([model.body(n).id for n in lm.driven], dtype=int)
+        self._sph_mocap = np.array(
+            [model.body_mocapid[model.body(n).id] for n in lm.spheres], dtype=int
+        )
+        self._drv_mocap = np.array([L.body_mocapid[L.body(n).id] for n in lm.driven], dtype=int)
+        self._sph_L = np.array([L.body(n).id for n in lm.spheres], dtype=int)
+        self._sens = [L.sensor_adr[L.sensor(f"liquid_on_{n}").id] for n in lm.driven]
+        self._nm = L.nmocap
+        self._fill = 0  # the buffer the main model fills
+        self._busy = False
+        self._resting = False  # the spheres were at rest after the last block
+        self.skipped = 0  # blocks skipped, the liquid at rest
+        self.k = 0  # main-model steps taken
+        self.warnings = np.zeros_like(ch.Ld.warning.number)
+        # start from the main model's poses
+        self._drive_now(ch.Ld.mocap_pos, ch.Ld.mocap_quat)
+        mujoco.mj_forward(L, ch.Ld)
+        mujoco.mj_getState(L, ch.Ld, ch.state, _STATE)
+        ch.ctrl[:] = np.concatenate([ch.Ld.mocap_pos.ravel(), ch.Ld.mocap_quat.ravel()])
+        self._last = ch.ctrl[0, 0, -1].copy()  # the containers' pose the liquid last saw
+
+    def _drive_now(self, pos: np.ndarray, quat: np.ndarray) -> None:
+        d = self.data
+        pos[self._drv_mocap] = d.xpos[self._drv_main]
+        quat[self._drv_mocap] = d.xquat[self._drv_main]
+
+    def after_step(self) -> None:
+        """Record the containers' poses; every ``BLOCK_STEPS`` steps, exchange."""
+        j = self.k % BLOCK_STEPS
+        self.k += 1
+        if j % self.sub == self.sub - 1:
+            row = self.ch.ctrl[self._fill, 0, j // self.sub]
+            nm = self._nm
+            self._drive_now(row[: 3 * nm].reshape(nm, 3), row[3 * nm :].reshape(nm, 4))
+        if j == BLOCK_STEPS - 1:
+            self._exchange()
+
+    def _exchange(self) -> None:
+        ch = self.ch
+        if self._busy:
+            ch.done.wait()
+            ch.done.clear()
+            self._busy = False
+            if ch.error is not None:
+                raise ch.error
+            self._collect()
+            self._resting = float(np.abs(ch.Ld.qvel).max(initial=0.0)) < STILL_V
+        path = ch.ctrl[self._fill, 0]
+        if self._resting and float(np.abs(path - self._last).max()) < STILL_M:
+            self.skipped += 1
+            return  # the liquid rests where it is, its weight still on the containers
+        self._last[:] = path[-1]
+        ch.buf = self._fill
+        self._fill ^= 1
+        if ch.thread is None:
+            ch.start()
+            weakref.finalize(self, ch.shutdown)
+        self._busy = True
+        ch.go.set()
+
+    def _collect(self) -> None:
+        """A liquid block is done: place the spheres, push on the containers."""
+        d, ch = self.data, self.ch
+        d.mocap_pos[self._sph_mocap] = ch.Ld.xpos[self._sph_L]
+        s = ch.out_sens[0]
+        for i, a in enumerate(self._sens):
+            f, t, p = s[:, a : a + 3], s[:, a + 3 : a + 6], s[:, a + 6 : a + 9]
+            b = self._drv_main[i]
+            # the net wrench acts at the contacts' centroid p; about the centre of mass [N*m]
+            tc = t + np.cross(p - d.xipos[b], f)
+            d.xfrc_applied[b, :3] = f.mean(axis=0)
+            d.xfrc_applied[b, 3:] = tc.mean(axis=0)
+        self.warnings += ch.Ld.warning.number
+
+    def close(self) -> None:
+        """Let the block in flight finish and stop the worker thread."""
+        self._busy = False
+        self.ch.shutdown()

@@ -1,0 +1,124 @@
+"""The kitchen's liquid in a model of its own: the split, the coupling, reproducibility."""
+
+import gc
+import math
+import threading
+
+import mujoco
+import numpy as np
+import pytest
+
+from sctc.control import ControllerStack
+from sctc.control.spatial import skew
+from sctc.episode.start import start_in_hand
+from sctc.ir import ControllerParams, HandCommand
+from sctc.sim import Simulation, load_scene
+from sctc.sim.liquid import BLOCK_STEPS, LIQUID_DT
+from sctc.sim.runner import run_closed_loop
+
+HOLD = ControllerParams(safety_force=80.0, hand=HandCommand("power", stiffness=1.0))
+
+
+def _spheres(m: mujoco.MjModel) -> list[int]:
+    return [i for i in range(m.nbody) if m.body(i).name.startswith("thermos_liquid")]
+
+
+def test_the_split():
+    sc = load_scene("kitchen")
+    m, lm = sc.model, sc.liquid
+    assert lm is not None and len(lm.spheres) >= 50
+    assert set(lm.driven) == {"thermos", "mug"}
+    for b in _spheres(m):  # drawn and counted in the main model, simulated elsewhere
+        assert m.body_mocapid[b] >= 0 and m.body_jntnum[b] == 0
+        g = m.body_geomadr[b]
+        assert m.geom_contype[g] == 0 and m.geom_conaffinity[g] == 0
+    L = lm.model
+    assert L.nv == 3 * len(lm.spheres)  # the spheres' slides only: containers are mocap
+    assert L.opt.timestep == pytest.approx(LIQUID_DT)
+    names = {L.body(i).name for i in range(L.nbody)}
+    assert {"thermos", "mug", "table"} <= names and "base_x" not in names  # no robot
+    assert L.nu == 0 and L.nsensor == len(lm.driven)
+    # the coupled model, for comparison, keeps the liquid's dofs
+    coupled = load_scene("kitchen", cosim_liquid=False)
+    assert coupled.liquid is None and coupled.model.nv == m.nv + L.nv
+    # scenes without a liquid are untouched
+    assert load_scene("drawer").liquid is None
+
+
+def test_the_thermos_carries_the_liquids_weight():
+    sim = Simulation(load_scene("kitchen"))
+    stack = ControllerStack()
+    H0 = stack.reset(sim.state())
+    run_closed_loop(sim, stack, 3.0, ControllerParams(), H0)
+    m, d = sim.model, sim.data
+    assert sim.liquid.skipped > 100  # the liquid rests: its blocks are skipped
+    L = sim.liquid.ch.L
+    mass = sum(L.body_mass[L.body(n).id] for n in sim.liquid.lm.spheres)  # [kg]
+    f = d.xfrc_applied[m.body("thermos").id]
+    weight = mass * -L.opt.gravity[2]  # [N]
+    assert 0.3 < weight < 0.4  # 35 cm^3 of water
+    np.testing.assert_allclose(f[:3], [0.0, 0.0, -weight], atol=0.02 * weight)
+    assert np.linalg.norm(f[3:]) < weight * 0.05  # at most 5 cm from the centre of mass
+    np.testing.assert_allclose(d.xfrc_applied[m.body("mug").id], 0.0)  # the mug is empty
+
+
+def _tilt_run(cosim: bool, seconds: float = 3.0):
+    sim, stack = start_in_hand("kitchen", {}, "thermos", cosim_liquid=cosim)
+    G = stack.commanded_pose
+    K = skew(G[:3, 2])
+    t0 = sim.time
+
+    def target(t: float, _state) -> np.ndarray:
+        s = t - t0
+        a = math.radians(40.0) * min(1.0, s / 1.5) * math.sin(1.2 * s)  # [rad]
+        H = G.copy()
+        H[:3, :3] = (np.eye(3) + math.sin(a) * K + (1 - math.cos(a)) * K @ K) @ G[:3, :3]
+        H[2, 3] += 0.08 * min(1.0, s / 1.5)  # [m]
+        return H
+
+    skipped = sim.liquid.skipped if sim.liquid is not None else 0
+    run_closed_loop(sim, stack, seconds, HOLD, target)
+    if sim.liquid is not None:
+        # moving, the liquid is simulated at every block (but the first ones of the ramp, over
+        # which the thermos moves less than STILL_M)
+        assert sim.liquid.skipped - skipped <= 2
+    m, d = sim.model, sim.data
+    tb = m.body("thermos").id
+    local = (d.xpos[_spheres(m)] - d.xpos[tb]) @ d.xmat[tb].reshape(3, 3)
+    return sim, local
+
+
+def test_the_liquid_moves_with_the_thermos_as_when_coupled():
+    sim, split = _tilt_run(True)
+    _, coupled = _tilt_run(False)
+    for local in (split, coupled):  # all 50 still inside the thermos
+        assert np.all(np.hypot(local[:, 0], local[:, 1]) < 0.037)
+        assert np.all((local[:, 2] > 0.1) & (local[:, 2] < 0.25))
+    # the liquid's centre in the thermos agrees within 5 mm (1.6 mm measured; the split
+    # liquid runs 10-20 ms behind)
+    assert np.linalg.norm(split.mean(axis=0) - coupled.mean(axis=0)) < 0.005
+    assert not np.any(sim.liquid.warnings)
+
+
+def test_a_run_reproduces_exactly():
+    a = _tilt_run(True, seconds=0.5)[1]
+    b = _tilt_run(True, seconds=0.5)[1]
+    np.testing.assert_array_equal(a, b)
+
+
+def test_the_worker_thread_ends_with_the_simulation():
+    def workers() -> int:
+        return sum(t.name == "sctc-liquid" for t in threading.enumerate())
+
+    gc.collect()
+    before = workers()
+    sim = Simulation(load_scene("kitchen"))
+    sim.step(3 * BLOCK_STEPS)
+    assert workers() == before + 1
+    sim.liquid.close()
+    assert workers() == before
+    sim = Simulation(load_scene("kitchen"))
+    sim.step(3 * BLOCK_STEPS)
+    del sim
+    gc.collect()
+    assert workers() == before
