@@ -4,7 +4,7 @@
   named <instance>.<frame> (see models/edan/README.md). Bodies named thermos_* (the liquid)
   move with the thermos when the scene is assembled with placements (sctc.sim.load_scene).
   sctc.sim.load_scene splits the liquid off into a model of its own, stepped at 2 ms on a
-  second thread and coupled to this one every 10 ms (sctc/sim/liquid.py); written here, it is
+  second thread and coupled to this one every 20 ms (sctc/sim/liquid.py); written here, it is
   one model, and `load_scene(..., cosim_liquid=False)` keeps it so.
 -->
 <mujoco model="kitchen">

@@ -53,6 +53,7 @@ class StackOutput(NamedTuple):
 _HAND_IDX = np.array([ROBOT_JOINTS.index(n) for n in HAND_ACTUATED])
 _NR = N_BASE + N_ARM
 _ARM = slice(N_BASE, _NR)
+_PREV_V, _PREV_W, _HEADING = WB.index("prev_v"), WB.index("prev_w"), WB.index("heading")
 
 
 class ControllerStack:
@@ -119,6 +120,8 @@ class ControllerStack:
         self._obs_fresh = True
         self._hand_now: np.ndarray | None = None  # ramped hand joint targets [rad]
         self._hand_goal = np.zeros(len(HAND_ACTUATED))
+        self._hand_ramping = False  # _hand_now has not reached _hand_goal yet
+        self._H_tcp = np.eye(4)  # the measured tcp pose of the last control()
 
     # ------------------------------------------------------------------ lifecycle
     def reset(self, state: RobotState) -> np.ndarray:
@@ -132,6 +135,7 @@ class ControllerStack:
         self._heading = None
         self._params = None
         self._hand_now = None
+        self._hand_ramping = False
         self.safety.reset()
         self._q_null_default = state.q[_ARM].copy()
         self._law.args[8][:] = self._q_null_default
@@ -168,8 +172,8 @@ class ControllerStack:
 
     def _set_base(self, v: float, w: float) -> None:
         wb = self._law.args[12]
-        wb[WB.index("prev_v")] = v
-        wb[WB.index("prev_w")] = w
+        wb[_PREV_V] = v
+        wb[_PREV_W] = w
 
     def _obs_reset(self, state: RobotState) -> None:
         M = pin.crba(self.robot.model, self._obs_data, state.q)
@@ -204,6 +208,7 @@ class ControllerStack:
             self._hand_now = np.array(state.q[_HAND_IDX], dtype=float)
         a[13][30:45] = self._hand_now
         a[13][45:60] = k
+        self._hand_ramping = not np.array_equal(self._hand_now, qt)
         self._params = params
 
     # ------------------------------------------------------------------ control
@@ -237,24 +242,28 @@ class ControllerStack:
             if self._heading is None:
                 Hc = state.H_chair
                 self._heading = math.atan2(Hc[1, 0], Hc[0, 0])
-                a[12][WB.index("heading")] = self._heading
+                a[12][_HEADING] = self._heading
         else:
             self._heading = None
         h = a[13]
-        hn, hg = self._hand_now, self._hand_goal
-        if hn is not None and not np.array_equal(hn, hg):
+        if self._hand_ramping:
+            hn, hg = self._hand_now, self._hand_goal
             step = self.hand.cfg.target_rate * self.dt
             hn += np.clip(hg - hn, -step, step)
             h[30:45] = hn
-        h[0:15] = q[_HAND_IDX]
-        h[15:30] = v[_HAND_IDX]
-        h[60:75] = g[_HAND_IDX]
+            self._hand_ramping = not np.array_equal(hn, hg)
+        q.take(_HAND_IDX, out=h[0:15])
+        v.take(_HAND_IDX, out=h[15:30])
+        g.take(_HAND_IDX, out=h[60:75])
         tau, IPn, ipvn, base, htau, _ = self._law()
         np.copyto(a[3], IPn)
         np.copyto(a[4], ipvn)
-        a[12][WB.index("prev_v")] = base[0]
-        a[12][WB.index("prev_w")] = base[1]
-        return tau, BaseCommand(float(base[0]), float(base[1])), htau, IPn, J, g
+        v_b, w_b = float(base[0]), float(base[1])
+        wb = a[12]
+        wb[_PREV_V] = v_b
+        wb[_PREV_W] = w_b
+        self._H_tcp = H
+        return tau, BaseCommand(v_b, w_b), htau, IPn, J, g
 
     def observe(self, state: RobotState, J: np.ndarray) -> np.ndarray:
         """Momentum-observer step; returns the estimated external tcp wrench [N, N*m]."""
@@ -289,8 +298,9 @@ class ControllerStack:
         """One 1 kHz cycle: target tcp pose (4x4 world) and phase parameters -> commands."""
         tau, base, htau, H_cmd, J, g = self.control(H_tar, params, state)
         wrench = self.observe(state, J)
-        force = math.sqrt(wrench[0] ** 2 + wrench[1] ** 2 + wrench[2] ** 2)
-        H = self.robot.data.oMf[self.robot.tcp].homogeneous
+        fx, fy, fz = wrench[:3].tolist()
+        force = math.sqrt(fx * fx + fy * fy + fz * fz)
+        H = self._H_tcp
         if self.safety.check(force, params.safety_force, state.time, phase):
             tau = g[_ARM].copy()
             base = BaseCommand(0.0, 0.0)

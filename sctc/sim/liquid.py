@@ -18,6 +18,11 @@ the robot steps block j + 1, so the liquid runs ``BLOCK_STEPS`` to ``2 * BLOCK_S
 behind, and its wrench reaches the containers as late. The exchange is a fixed schedule, so
 a run is as reproducible as before. The spheres no longer touch the robot (in the pour they
 never did: the spout faces away from the palm).
+
+The main thread is the bottleneck (robot model, controller stack, exchange), and the worker
+needs the GIL at each block's start and end, so both keep their Python per block short: the
+worker calls one reused rollout runner with its checks skipped, and the main thread prepares
+and collects each block with a handful of numpy operations.
 """
 
 from __future__ import annotations
@@ -31,7 +36,8 @@ import numpy as np
 from mujoco import rollout
 
 LIQUID_DT = 0.002  # [s] the liquid model's step (its contacts' time constant is 4 ms)
-BLOCK_STEPS = 10  # main-model steps per exchange [1 ms each]
+BLOCK_STEPS = 20  # main-model steps per exchange [1 ms each]; at 10 the exchange's own cost
+# (about 100-200 us of Python per block in the loop) took 10-15 % of the main thread
 # A block is skipped while the liquid rests: the containers stayed within STILL_M [m] (and
 # their quaternions as close) of where the liquid last saw them, and no sphere moved faster
 # than STILL_V [m/s] at the end of the last block. MuJoCo's sleeping does this in a single
@@ -137,48 +143,86 @@ class _Channel:
         self.state = np.zeros(mujoco.mj_stateSize(L, _STATE))
         self.out_state = np.zeros((1, n_liquid, self.state.size))
         self.out_sens = np.zeros((1, n_liquid, L.nsensordata))
-        self.go, self.done = threading.Event(), threading.Event()
+        self.warmstart = np.zeros((1, L.nv))  # the solver's warm start for the next block
+        # one rollout runner for the worker's life, called with its checks skipped (the
+        # checks and the runner's creation in ``rollout.rollout`` cost more Python per block,
+        # run with the GIL held, than the rest of the exchange)
+        self.runner = rollout.Rollout(nthread=0)
+        self.args = [
+            ([L], [self.Ld], n_liquid, _CTRL, self.state[None], self.warmstart, c,
+             self.out_state, self.out_sens, None)
+            for c in self.ctrl
+        ]  # fmt: skip
+        # Plain locks as binary semaphores, held while there is nothing to signal: waking on
+        # one takes no Python, where an Event's condition variable runs a dozen lines with
+        # the GIL, which the other thread then waits for.
+        self.go, self.done = threading.Lock(), threading.Lock()
+        self.go.acquire()
+        self.done.acquire()
+        self.busy = False  # a block was submitted and not yet waited for
         self.stop = False
         self.error: BaseException | None = None
         self.thread: threading.Thread | None = None
 
     def start(self) -> None:
+        self.stop = False
         self.thread = threading.Thread(
             target=_worker, args=(self,), daemon=True, name="sctc-liquid"
         )
         self.thread.start()
 
+    def submit(self, buf: int) -> None:
+        """Have the worker step along control buffer ``buf``."""
+        self.buf = buf
+        self.busy = True
+        self.go.release()
+
+    def wait(self) -> None:
+        """Wait for the submitted block (re-raises the worker's error)."""
+        self.done.acquire()
+        self.busy = False
+        if self.error is not None:
+            raise self.error
+
     def shutdown(self) -> None:
-        """Stop the worker and wait for it (it is idle or finishing one block)."""
+        """Let the block in flight finish, stop the worker and wait for it."""
+        if self.thread is None:
+            return
+        if self.busy:
+            self.done.acquire()
+            self.busy = False
         self.stop = True
-        self.go.set()
-        if self.thread is not None and self.thread is not threading.current_thread():
+        self.go.release()
+        if self.thread is not threading.current_thread():
             self.thread.join()
         self.thread = None
 
 
 def _worker(ch: _Channel) -> None:
+    """Steps one block per ``go``; the main thread prepares and collects (GIL-light)."""
+    run = ch.runner.rollout_.rollout  # the C++ runner: releases the GIL while it steps
     while True:
-        ch.go.wait()
-        ch.go.clear()
+        ch.go.acquire()
         if ch.stop:
             return
         try:
-            ch.Ld.warning.number[:] = 0
-            rollout.rollout(
-                ch.L,
-                ch.Ld,
-                ch.state,
-                ch.ctrl[ch.buf],
-                control_spec=_CTRL,
-                state=ch.out_state,
-                sensordata=ch.out_sens,
-                initial_warmstart=ch.Ld.qacc_warmstart.copy(),
-            )
-            ch.state[:] = ch.out_state[0, -1]
+            run(*ch.args[ch.buf])
         except BaseException as exc:  # noqa: BLE001 - handed to the main thread
             ch.error = exc
-        ch.done.set()
+        ch.done.release()
+
+
+# the Levi-Civita symbol as a (9, 3) matrix: (a outer b).reshape(9) @ _EPS = a x b
+_EPS = np.zeros((3, 3, 3))
+_EPS[0, 1, 2] = _EPS[1, 2, 0] = _EPS[2, 0, 1] = 1.0
+_EPS[0, 2, 1] = _EPS[2, 1, 0] = _EPS[1, 0, 2] = -1.0
+_EPS = _EPS.transpose(1, 2, 0).reshape(9, 3)
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross products along the last axis (``np.cross`` costs ~10 us on small arrays)."""
+    outer = a[..., :, None] * b[..., None, :]
+    return outer.reshape(*outer.shape[:-2], 9) @ _EPS
 
 
 class LiquidCosim:
@@ -198,10 +242,20 @@ class LiquidCosim:
         )
         self._drv_mocap = np.array([L.body_mocapid[L.body(n).id] for n in lm.driven], dtype=int)
         self._sph_L = np.array([L.body(n).id for n in lm.spheres], dtype=int)
-        self._sens = [L.sensor_adr[L.sensor(f"liquid_on_{n}").id] for n in lm.driven]
-        self._nm = L.nmocap
+        sens = [L.sensor_adr[L.sensor(f"liquid_on_{n}").id] for n in lm.driven]
+        self._sens = np.array([[a + k for k in range(9)] for a in sens], dtype=int)  # (nd, 9)
+        self._nm = nm = L.nmocap
+        if nm != len(lm.driven):
+            raise ValueError("the liquid model's mocap bodies must be the driven containers")
+        # the containers' poses, read straight from MjData's buffers in mocap order
+        order = np.argsort(self._drv_mocap)
+        main_ids = self._drv_main[order]
+        self._xpos, self._xquat = data.xpos.reshape(-1), data.xquat.reshape(-1)
+        self._pos_src = (3 * main_ids[:, None] + np.arange(3)).ravel()
+        self._quat_src = (4 * main_ids[:, None] + np.arange(4)).ravel()
+        self._xfrc, self._xipos = data.xfrc_applied, data.xipos
+        self.n_warnings = 0  # MuJoCo warnings the liquid model raised so far
         self._fill = 0  # the buffer the main model fills
-        self._busy = False
         self._resting = False  # the spheres were at rest after the last block
         self.skipped = 0  # blocks skipped, the liquid at rest
         self.k = 0  # main-model steps taken
@@ -210,6 +264,7 @@ class LiquidCosim:
         self._drive_now(ch.Ld.mocap_pos, ch.Ld.mocap_quat)
         mujoco.mj_forward(L, ch.Ld)
         mujoco.mj_getState(L, ch.Ld, ch.state, _STATE)
+        ch.warmstart[0] = ch.Ld.qacc_warmstart
         ch.ctrl[:] = np.concatenate([ch.Ld.mocap_pos.ravel(), ch.Ld.mocap_quat.ravel()])
         self._last = ch.ctrl[0, 0, -1].copy()  # the containers' pose the liquid last saw
 
@@ -224,19 +279,16 @@ class LiquidCosim:
         self.k += 1
         if j % self.sub == self.sub - 1:
             row = self.ch.ctrl[self._fill, 0, j // self.sub]
-            nm = self._nm
-            self._drive_now(row[: 3 * nm].reshape(nm, 3), row[3 * nm :].reshape(nm, 4))
+            n3 = 3 * self._nm
+            np.take(self._xpos, self._pos_src, out=row[:n3])
+            np.take(self._xquat, self._quat_src, out=row[n3:])
         if j == BLOCK_STEPS - 1:
             self._exchange()
 
     def _exchange(self) -> None:
         ch = self.ch
-        if self._busy:
-            ch.done.wait()
-            ch.done.clear()
-            self._busy = False
-            if ch.error is not None:
-                raise ch.error
+        if ch.busy:
+            ch.wait()
             self._collect()
             self._resting = float(np.abs(ch.Ld.qvel).max(initial=0.0)) < STILL_V
         path = ch.ctrl[self._fill, 0]
@@ -244,29 +296,32 @@ class LiquidCosim:
             self.skipped += 1
             return  # the liquid rests where it is, its weight still on the containers
         self._last[:] = path[-1]
-        ch.buf = self._fill
-        self._fill ^= 1
         if ch.thread is None:
             ch.start()
             weakref.finalize(self, ch.shutdown)
-        self._busy = True
-        ch.go.set()
+        ch.submit(self._fill)
+        self._fill ^= 1
 
     def _collect(self) -> None:
         """A liquid block is done: place the spheres, push on the containers."""
         d, ch = self.data, self.ch
         d.mocap_pos[self._sph_mocap] = ch.Ld.xpos[self._sph_L]
-        s = ch.out_sens[0]
-        for i, a in enumerate(self._sens):
-            f, t, p = s[:, a : a + 3], s[:, a + 3 : a + 6], s[:, a + 6 : a + 9]
-            b = self._drv_main[i]
-            # the net wrench acts at the contacts' centroid p; about the centre of mass [N*m]
-            tc = t + np.cross(p - d.xipos[b], f)
-            d.xfrc_applied[b, :3] = f.mean(axis=0)
-            d.xfrc_applied[b, 3:] = tc.mean(axis=0)
-        self.warnings += ch.Ld.warning.number
+        S = ch.out_sens[0][:, self._sens]  # (liquid steps, driven, 9): force, torque, point
+        # the net wrench acts at the contacts' centroid p; averaged over the block, about
+        # each container's centre of mass c: mean(t + (p - c) x f) = mean(t + p x f) - c x mean(f)
+        W = S[..., :6]  # a copy (fancy indexing above)
+        W[..., 3:] += _cross(S[..., 6:9], S[..., 0:3])
+        w = W.sum(axis=0) * (1.0 / W.shape[0])
+        w[:, 3:] -= _cross(self._xipos[self._drv_main], w[:, :3])
+        self._xfrc[self._drv_main] = w
+        ch.state[:] = ch.out_state[0, -1]  # the next block starts where this one ended
+        ch.warmstart[0] = ch.Ld.qacc_warmstart
+        w = ch.Ld.warning.number
+        if w.any():
+            self.warnings += w
+            self.n_warnings = int(self.warnings.sum())
+            w[:] = 0
 
     def close(self) -> None:
         """Let the block in flight finish and stop the worker thread."""
-        self._busy = False
         self.ch.shutdown()

@@ -17,6 +17,7 @@ from sctc.sim.state import RobotState
 if TYPE_CHECKING:
     from sctc.control.stack import StackOutput
 
+_EYE4 = np.eye(4)
 _WARNINGS = {int(v): k for k, v in mujoco.mjtWarning.__members__.items() if k != "mjNWARNING"}
 
 
@@ -50,6 +51,7 @@ class Simulation:
         self._chair_xmat = d.site_xmat[ix.chair_site].reshape(3, 3)
         self._arm_tau_slot = slice(nb, nb + len(ix.arm_torque_sensor))
         self._yaw_adr = int(ix.qpos[2])
+        self._warn = d.warning.number  # a view: MuJoCo's warning counters
         self.liquid = (
             LiquidCosim(scene.liquid, self.model, self.data) if scene.liquid is not None else None
         )
@@ -65,12 +67,12 @@ class Simulation:
     def state(self) -> RobotState:
         """Measured state: joint positions, velocities, torques (arm: torque sensors)."""
         ix = self.index
-        tau = self._qfrc_act[ix.dof]  # fancy indexing copies
-        tau[self._arm_tau_slot] = self._sensor[ix.arm_torque_sensor]
-        H = np.eye(4)
+        tau = self._qfrc_act.take(ix.dof)  # copies
+        tau[self._arm_tau_slot] = self._sensor.take(ix.arm_torque_sensor)
+        H = _EYE4.copy()
         H[:3, :3] = self._chair_xmat
         H[:3, 3] = self._chair_xpos
-        return RobotState(self.data.time, self._qpos[ix.qpos], self._qvel[ix.dof], tau, H)
+        return RobotState(self.data.time, self._qpos.take(ix.qpos), self._qvel.take(ix.dof), tau, H)
 
     def wrist_wrench(self) -> WristWrench:
         s, ix = self.data.sensordata, self.index
@@ -101,10 +103,9 @@ class Simulation:
         self.check_warnings()
 
     def check_warnings(self) -> None:
-        counts = self.data.warning.number
-        if self.liquid is not None:
-            counts = counts + self.liquid.warnings
-        if counts.any():
+        liquid = self.liquid
+        if self._warn.any() or (liquid is not None and liquid.n_warnings):
+            counts = self._warn + (liquid.warnings if liquid is not None else 0)
             bad = [f"{_WARNINGS.get(i, i)} (x{n})" for i, n in enumerate(counts) if n > 0]
             raise SimulationWarning(
                 f"MuJoCo warnings at t={self.data.time:.3f} s: {', '.join(bad)}; reduce the "

@@ -15,6 +15,7 @@ from sctc.ir import ControllerParams, HandCommand
 from sctc.sim import Simulation, load_scene
 from sctc.sim.liquid import BLOCK_STEPS, LIQUID_DT
 from sctc.sim.runner import run_closed_loop
+from sctc.sim.simulation import SimulationWarning
 
 HOLD = ControllerParams(safety_force=80.0, hand=HandCommand("power", stiffness=1.0))
 
@@ -51,7 +52,8 @@ def test_the_thermos_carries_the_liquids_weight():
     H0 = stack.reset(sim.state())
     run_closed_loop(sim, stack, 3.0, ControllerParams(), H0)
     m, d = sim.model, sim.data
-    assert sim.liquid.skipped > 100  # the liquid rests: its blocks are skipped
+    blocks = 3000 // BLOCK_STEPS
+    assert sim.liquid.skipped > 0.3 * blocks  # the liquid rests: its blocks are skipped
     L = sim.liquid.ch.L
     mass = sum(L.body_mass[L.body(n).id] for n in sim.liquid.lm.spheres)  # [kg]
     f = d.xfrc_applied[m.body("thermos").id]
@@ -122,3 +124,27 @@ def test_the_worker_thread_ends_with_the_simulation():
     del sim
     gc.collect()
     assert workers() == before
+
+
+def test_closing_with_a_block_in_flight_then_stepping_on():
+    sim = Simulation(load_scene("kitchen"))
+    sim.step(BLOCK_STEPS)  # the liquid is still settling: its first block is submitted
+    ch = sim.liquid.ch
+    assert ch.busy and ch.thread is not None
+    sim.liquid.close()  # waits for the block, then stops the worker
+    assert not ch.busy and ch.thread is None
+    sim.step(3 * BLOCK_STEPS)  # a new worker takes over
+    assert ch.thread is not None
+    sim.liquid.close()
+
+
+def test_a_warning_in_the_liquid_model_is_raised_in_the_simulation():
+    sim = Simulation(load_scene("kitchen"))
+    sim.step(BLOCK_STEPS)  # the first block is submitted
+    ch = sim.liquid.ch
+    ch.done.acquire()  # wait for it here; then the block "raised" a warning
+    ch.Ld.warning.number[int(mujoco.mjtWarning.mjWARN_BADQACC)] = 1
+    ch.done.release()  # hand the finished block back to the exchange
+    with pytest.raises(SimulationWarning, match="mjWARN_BADQACC"):
+        sim.step(BLOCK_STEPS)
+    sim.liquid.close()
