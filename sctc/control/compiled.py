@@ -65,22 +65,43 @@ def _clip(x, lo, hi):
     return ca.fmin(ca.fmax(x, lo), hi)
 
 
-def build_law(dt: float, regularization: float, hand_damping: float) -> ca.Function:
-    """Interpolator + impedance + whole-body + hand in one function (see module doc)."""
+def _hand_idx() -> list[int]:
+    from sctc.sim.robot import HAND_ACTUATED, ROBOT_JOINTS
+
+    return [ROBOT_JOINTS.index(n) for n in HAND_ACTUATED]
+
+
+def build_law(
+    dt: float,
+    regularization: float,
+    hand_damping: float,
+    nv: int = N_BASE + N_ARM + 20,
+    hand_idx: tuple[int, ...] | None = None,
+) -> ca.Function:
+    """Interpolator + impedance + whole-body + hand in one function (see module doc).
+
+    ``q``, ``v`` and ``g`` are the robot's whole configuration [rad, m], velocity and gravity
+    torques (``nv`` each, ``ROBOT_JOINTS`` order); the law picks the arm's and, at
+    ``hand_idx``, the actuated hand joints' entries itself, so callers copy whole vectors.
+    """
+    hidx = list(hand_idx) if hand_idx is not None else _hand_idx()
     Ht = ca.SX.sym("Ht", 4, 4)
     Jt = ca.SX.sym("Jt", N_BASE + N_ARM, 6)
-    v = ca.SX.sym("v", N_BASE + N_ARM)
+    vfull = ca.SX.sym("v", nv)
+    v = vfull[: N_BASE + N_ARM]
     IPt = ca.SX.sym("IPt", 4, 4)
     ipv = ca.SX.sym("ipv", 6)
     HTt = ca.SX.sym("HTt", 4, 4)
     gains = ca.SX.sym("gains", 14)
-    qa = ca.SX.sym("qa", N_ARM)
+    qfull = ca.SX.sym("q", nv)
+    qa = qfull[N_BASE : N_BASE + N_ARM]
     qn = ca.SX.sym("qn", N_ARM)
-    ga = ca.SX.sym("ga", N_ARM)
+    gfull = ca.SX.sym("g", nv)
+    ga = gfull[N_BASE : N_BASE + N_ARM]
     lim = ca.SX.sym("lim", len(LIM) + N_ARM)
     HCt = ca.SX.sym("HCt", 4, 4)
     wb = ca.SX.sym("wb", len(WB))
-    hand = ca.SX.sym("hand", 5 * N_HAND)
+    hand = ca.SX.sym("hand", 2 * N_HAND)  # joint targets [rad], stiffness [N*m/rad]
     hand_lim = ca.SX.sym("hand_lim", N_HAND)
 
     H, J, IP, HT, HC = Ht.T, Jt.T, IPt.T, HTt.T, HCt.T
@@ -127,13 +148,14 @@ def build_law(dt: float, regularization: float, hand_damping: float) -> ca.Funct
         W["prev_w"] + _clip(w_des - W["prev_w"], -dw, dw),
     )
     # ---- hand
-    hq, hqd, hqt, hk, hg = ca.vertsplit(hand, [0, 15, 30, 45, 60, 75])
+    hq, hqd, hg = qfull[hidx], vfull[hidx], gfull[hidx]
+    hqt, hk = ca.vertsplit(hand, [0, N_HAND, 2 * N_HAND])
     htau = _clip(hk * (hqt - hq) - hand_damping * hqd + hg, -hand_lim, hand_lim)
     return ca.Function(
         "sctc_law",
-        [Ht, Jt, v, IPt, ipv, HTt, gains, qa, qn, ga, lim, HCt, wb, hand, hand_lim],
+        [Ht, Jt, vfull, IPt, ipv, HTt, gains, qfull, qn, gfull, lim, HCt, wb, hand, hand_lim],
         [ca.densify(x) for x in (tau, H_d.T, ca.vertcat(vl, wr), base, htau, F)],
-        ["Ht", "Jt", "v", "IPt", "ipv", "HTt", "gains", "qa", "qn", "ga", "lim", "HCt", "wb",
+        ["Ht", "Jt", "v", "IPt", "ipv", "HTt", "gains", "q", "qn", "g", "lim", "HCt", "wb",
          "hand", "hand_lim"],
         ["tau", "IPt_next", "ipv_next", "base", "hand_tau", "F"],
     )  # fmt: skip
@@ -215,9 +237,18 @@ def native(f: ca.Function, cache_dir: Path | None = None) -> ca.Function:
 
 
 class Buffered:
-    """A CasADi function with numpy arrays bound to its inputs and outputs once."""
+    """A CasADi function with numpy arrays bound to its inputs and outputs once.
 
-    def __init__(self, f: ca.Function, in_shapes: list[tuple[int, ...]] | None = None) -> None:
+    ``shared`` binds inputs to existing arrays (another function's inputs, say), so one copy
+    feeds both.
+    """
+
+    def __init__(
+        self,
+        f: ca.Function,
+        in_shapes: list[tuple[int, ...]] | None = None,
+        shared: dict[int, np.ndarray] | None = None,
+    ) -> None:
         self.f = f
         self.args = [
             np.zeros(in_shapes[i] if in_shapes else f.size_in(i)[::-1]) for i in range(f.n_in())
@@ -227,6 +258,10 @@ class Buffered:
             r, c = f.size_out(i)
             self.res.append(np.zeros((c, r)) if c > 1 else np.zeros(r))
         self.args = [a if a.ndim > 1 and a.shape[0] > 1 else a.reshape(-1) for a in self.args]
+        for i, arr in (shared or {}).items():
+            if arr.shape != self.args[i].shape or not arr.flags["C_CONTIGUOUS"]:
+                raise ValueError(f"shared input {i} must be a C-contiguous {self.args[i].shape}")
+            self.args[i] = arr
         self._buf, self._eval = f.buffer()
         for i, a in enumerate(self.args):
             self._buf.set_arg(i, memoryview(a))

@@ -38,6 +38,8 @@ from sctc.sim.state import RobotState
 __all__ = ["ControllerStack", "RobotState", "StackOutput"]
 
 _BIG = 1e9  # stands in for an infinite box side
+_LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+_WORLD = pin.Convention.WORLD  # crba in the world frame: the same M, ~25 % faster for EDAN
 
 
 class StackOutput(NamedTuple):
@@ -84,13 +86,20 @@ class ControllerStack:
         self.wb_cfg = whole_body or WholeBodyConfig()
         self.hand = HandController(hand)
         self.safety = SafetyMonitor()
-        law = build_law(dt, self.impedance.regularization, self.hand.cfg.damping)
+        law = build_law(
+            dt,
+            self.impedance.regularization,
+            self.hand.cfg.damping,
+            self.robot.nv,
+            tuple(int(i) for i in _HAND_IDX),
+        )
         damping = np.asarray(self.robot.model.damping, dtype=float)
         obs = build_observer(self.robot.nv, dt, observer_gain, damping)
         if compiled:
             law, obs = native(law), native(obs)
         self._law = Buffered(law)
-        self._obs = Buffered(obs)
+        # the observer reads the velocity and the Jacobian the law was given
+        self._obs = Buffered(obs, shared={2: self._law.args[2], 6: self._law.args[1]})
         self._obs_data = self.robot.model.createData()
         a = self._law.args
         lim = self.limits
@@ -158,12 +167,14 @@ class ControllerStack:
         return self._law.args[3].copy()
 
     def kinematics(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """tcp pose (4x4, a view valid until the next call) and 6 x nv Jacobian at ``q``."""
-        m, d = self.robot.model, self.robot.data
-        pin.computeJointJacobians(m, d, q)
-        pin.updateFramePlacement(m, d, self.robot.tcp)
-        J = pin.getFrameJacobian(m, d, self.robot.tcp, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-        return d.oMf[self.robot.tcp].homogeneous, J
+        """tcp pose (4x4) and 6 x nv Jacobian at ``q``.
+
+        One Pinocchio pass along the chain to the tcp (the fingers' placements in
+        ``robot.data`` are not updated).
+        """
+        m, d, tcp = self.robot.model, self.robot.data, self.robot.tcp
+        J = pin.computeFrameJacobian(m, d, q, tcp, _LWA)
+        return d.oMf[tcp].homogeneous, J
 
     def drive_base(self, v: float, w: float) -> None:
         """The base is driven from outside (forward [m/s], yaw rate [rad/s]) this cycle;
@@ -176,7 +187,7 @@ class ControllerStack:
         wb[_PREV_W] = w
 
     def _obs_reset(self, state: RobotState) -> None:
-        M = pin.crba(self.robot.model, self._obs_data, state.q)
+        M = pin.crba(self.robot.model, self._obs_data, state.q, _WORLD)
         a = self._obs.args
         np.copyto(a[0], M[:_NR])
         np.copyto(a[1], M[:_NR])
@@ -206,8 +217,8 @@ class ControllerStack:
         self._hand_goal = qt
         if self._hand_now is None:  # the first phase: start from where the fingers are
             self._hand_now = np.array(state.q[_HAND_IDX], dtype=float)
-        a[13][30:45] = self._hand_now
-        a[13][45:60] = k
+        a[13][0:15] = self._hand_now
+        a[13][15:30] = k
         self._hand_ramping = not np.array_equal(self._hand_now, qt)
         self._params = params
 
@@ -232,10 +243,10 @@ class ControllerStack:
         g = pin.computeGeneralizedGravity(self.robot.model, self.robot.data, q)
         np.copyto(a[0], H)
         np.copyto(a[1], J[:, :_NR])
-        np.copyto(a[2], v[:_NR])
+        np.copyto(a[2], v)
         np.copyto(a[5], H_tar)
-        np.copyto(a[7], q[_ARM])
-        np.copyto(a[9], g[_ARM])
+        np.copyto(a[7], q)
+        np.copyto(a[9], g)
         np.copyto(a[11], state.H_chair)
         b = params.whole_body
         if b.enabled and b.hold_heading:
@@ -245,16 +256,12 @@ class ControllerStack:
                 a[12][_HEADING] = self._heading
         else:
             self._heading = None
-        h = a[13]
         if self._hand_ramping:
             hn, hg = self._hand_now, self._hand_goal
             step = self.hand.cfg.target_rate * self.dt
             hn += np.clip(hg - hn, -step, step)
-            h[30:45] = hn
+            a[13][0:15] = hn
             self._hand_ramping = not np.array_equal(hn, hg)
-        q.take(_HAND_IDX, out=h[0:15])
-        v.take(_HAND_IDX, out=h[15:30])
-        g.take(_HAND_IDX, out=h[60:75])
         tau, IPn, ipvn, base, htau, _ = self._law()
         np.copyto(a[3], IPn)
         np.copyto(a[4], ipvn)
@@ -265,18 +272,20 @@ class ControllerStack:
         self._H_tcp = H
         return tau, BaseCommand(v_b, w_b), htau, IPn, J, g
 
-    def observe(self, state: RobotState, J: np.ndarray) -> np.ndarray:
-        """Momentum-observer step; returns the estimated external tcp wrench [N, N*m]."""
+    def observe(self, state: RobotState) -> np.ndarray:
+        """Momentum-observer step; returns the estimated external tcp wrench [N, N*m].
+
+        Call it after ``control`` with the same ``state``: the observer reads the velocity
+        and the tcp Jacobian ``control`` gave the law.
+        """
         m, d = self.robot.model, self._obs_data
         a = self._obs.args
         np.copyto(a[1], a[0])
-        M = pin.crba(m, d, state.q)
+        M = pin.crba(m, d, state.q, _WORLD)  # the faster of its two conventions
         np.copyto(a[0], M[:_NR])
         nle = pin.nonLinearEffects(m, d, state.q, state.v)
-        np.copyto(a[2], state.v)
         np.copyto(a[3], state.tau[:_NR])
         np.copyto(a[4], nle[:_NR])
-        np.copyto(a[6], J[:, :_NR])
         st, F = self._obs()
         if self._obs_fresh:
             # the torques measured before the first command never acted: start from here
@@ -297,7 +306,7 @@ class ControllerStack:
     ) -> StackOutput:
         """One 1 kHz cycle: target tcp pose (4x4 world) and phase parameters -> commands."""
         tau, base, htau, H_cmd, J, g = self.control(H_tar, params, state)
-        wrench = self.observe(state, J)
+        wrench = self.observe(state)
         fx, fy, fz = wrench[:3].tolist()
         force = math.sqrt(fx * fx + fy * fy + fz * fz)
         H = self._H_tcp

@@ -48,7 +48,7 @@ def test_compiled_law_matches_numpy_reference(robot_model):
     cfg = ImpedanceConfig()
     params = ControllerParams(translational_stiffness=(500, 700, 900), nullspace_stiffness=8.0)
     gains = ImpedanceGains(params, cfg)
-    law = Buffered(build_law(1e-3, cfg.regularization, 0.02))
+    law = Buffered(build_law(1e-3, cfg.regularization, 0.02, robot_model.nv))
     a = law.args
     q = rng.uniform(-1, 1, robot_model.nv)
     v = rng.uniform(-0.5, 0.5, robot_model.nv)
@@ -61,13 +61,13 @@ def test_compiled_law_matches_numpy_reference(robot_model):
     H_d[:3, :3] = exp3(np.array([0.05, -0.03, 0.02])) @ H[:3, :3]
     np.copyto(a[0], H)
     np.copyto(a[1], J[:, :10])
-    np.copyto(a[2], v[:10])
+    np.copyto(a[2], v)
     np.copyto(a[3], H_d)
     a[4][:] = 0
     np.copyto(a[5], H_d)
     a[6][:6], a[6][6:12], a[6][12], a[6][13] = gains.k, gains.d, gains.kn, gains.dn
     q_null = rng.uniform(-1, 1, 7)
-    a[7][:], a[8][:], a[9][:] = q[3:10], q_null, 0.0
+    a[7][:], a[8][:], a[9][:] = q, q_null, 0.0
     a[10][:5] = (0.5, 2.0, 1.5, 6.0, 15.0)
     a[10][5:] = 1e6
     np.copyto(a[11], np.eye(4))
