@@ -6,7 +6,9 @@
   ``baseline_max_violation``.
 * ``frontend``: ``parse_ms`` of the 200-line benchmark skill (target ≤ 100 ms).
 * ``controller``: ``step_us`` of interpolator + impedance + whole-body law.
-* ``scenes.<kitchen|drawer|door>``: ``realtime_factor`` with the controller in the loop.
+* ``scenes.<kitchen|drawer|door>``: ``realtime_factor`` with the controller in the loop (the
+  kitchen also with its liquid moving), the spread over 1 s windows, and the bare
+  ``mj_step`` time measured just before (the machine's speed at the time).
 """
 
 from __future__ import annotations
@@ -134,6 +136,20 @@ def run_bench(
     return result
 
 
+def _scene_line(e: dict) -> str:
+    s = f"{e['realtime_factor']:.1f}x real time"
+    w = e.get("window_realtime_factor")
+    if w:
+        s += f" (1 s windows {w['min']:.1f}-{w['max']:.1f}x)"
+    if "realtime_factor_one_core" in e:
+        s += f", {e['realtime_factor_one_core']:.1f}x counting both threads"
+    if "slip_m" in e:
+        s += f", slip {e['slip_m'] * 1e3:.1f} mm"
+    if "reference_step_us" in e:
+        s += f"; bare mj_step {e['reference_step_us']:.0f} us"
+    return s
+
+
 def format_table(result: dict) -> str:
     lines = []
     fe = result.get("frontend")
@@ -160,10 +176,13 @@ def format_table(result: dict) -> str:
             f"controller step p50 {c['step_us']['p50']:.1f} us p99 {c['step_us']['p99']:.1f} us"
         )
     for name, e in (result.get("scenes") or {}).items():
-        if "realtime_factor" in e:
-            lines.append(f"scenes.{name:8s} {e['realtime_factor']:.1f}x real time")
-        else:
+        if "realtime_factor" not in e:
             lines.append(f"scenes.{name:8s} {e}")
+            continue
+        lines.append(f"scenes.{name:8s} {_scene_line(e)}")
+        for sub in ("liquid_moving", "liquid_moving_coupled"):
+            if sub in e:
+                lines.append(f"scenes.{name}.{sub} {_scene_line(e[sub])}")
     tb = result.get("tablet")
     if tb:
         a, w, p = tb["alone"], tb["watched"], tb["paced"]

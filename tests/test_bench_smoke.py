@@ -55,3 +55,28 @@ def test_bench_quick_tablet():
         assert r[k]["cycle_us"]["p50"] > 0 and r[k]["wall_s"] > 0
     assert r["slowdown"] > 0
     assert r["update_hz_min"] > 0 and r["watched"]["message_bytes"] > 100
+
+
+def test_bench_quick_controller_and_scenes():
+    r = subprocess.run(
+        [sys.executable, "-m", "sctc.cli", "bench", "--quick", "--json", "--only",
+         "controller,scenes"],
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    assert {"p50", "p99"} <= set(data["controller"]["step_us"])
+    scenes = data["scenes"]
+    assert set(scenes) == {"kitchen", "drawer", "door"}
+    runs = [scenes["drawer"], scenes["door"], scenes["kitchen"]]
+    runs += [scenes["kitchen"]["liquid_moving"], scenes["kitchen"]["liquid_moving_coupled"]]
+    for e in runs:
+        assert "error" not in e, e
+        assert e["realtime_factor"] > 0 and e["reference_step_us"] > 0
+        w = e["window_realtime_factor"]
+        assert 0 < w["min"] <= w["median"] <= w["max"]
+    moving = scenes["kitchen"]["liquid_moving"]
+    assert moving["realtime_factor_one_core"] > 0 and moving["liquid_contacts"] > 50
+    assert moving["slip_m"] < 0.005  # 1 s of tilting; the 10 s target is checked by the bench

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import math
+import statistics
 import time
 
+import mujoco
 import numpy as np
 
 from sctc.control.spatial import skew
@@ -14,23 +16,58 @@ from sctc.sim.runner import run_closed_loop
 from sctc.sim.scene import load_scene
 from sctc.sim.simulation import Simulation
 
+WINDOW = 1.0  # [s] of simulated time per timing window
+
 
 def _timed(sim, stack, seconds, params, target) -> dict[str, float]:
+    """Run ``seconds`` in windows of ``WINDOW``: the whole run's figures, and the spread of
+    the windows' real-time factors (on a shared machine the speed drifts within a run)."""
     t0, c0 = time.perf_counter(), time.process_time()
-    res = run_closed_loop(sim, stack, seconds, params, target)
+    n = max(1, int(round(seconds / WINDOW)))
+    windows = []
+    steps, res = 0, None
+    for _ in range(n):
+        w0 = time.perf_counter()
+        res = run_closed_loop(sim, stack, seconds / n, params, target)
+        windows.append(res.sim_time / (time.perf_counter() - w0))
+        steps += res.steps
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    sim_time = steps * sim.dt
     out = {
-        "realtime_factor": res.sim_time / wall,
-        "sim_seconds": res.sim_time,
+        "realtime_factor": sim_time / wall,
+        "sim_seconds": sim_time,
         "wall_seconds": wall,
-        "us_per_step": wall / res.steps * 1e6,
+        "us_per_step": wall / steps * 1e6,
         "contacts": int(sim.data.ncon),
+        "window_realtime_factor": {
+            "min": min(windows),
+            "median": statistics.median(windows),
+            "max": max(windows),
+        },
     }
     if sim.liquid is not None:  # the liquid steps on a second thread: CPU time of both
         out["cpu_seconds"] = cpu
-        out["realtime_factor_one_core"] = res.sim_time / cpu
+        out["realtime_factor_one_core"] = sim_time / cpu
         out["liquid_contacts"] = int(sim.liquid.ch.Ld.ncon)
     return out
+
+
+def reference_step_us(sim: Simulation, steps: int = 200, repeat: int = 7) -> float:
+    """The machine's speed now: the median time [us] of one bare ``mj_step`` of ``sim``'s
+    model (no controller, no Python per step) from its current state, on a copy of its data.
+
+    Read beside ``realtime_factor``: a shared machine's speed drifts by up to 2x over minutes
+    (see models/edan/README.md), and this tells a slow machine from slow code.
+    """
+    m, d = sim.model, sim.data
+    scratch = mujoco.MjData(m)
+    ts = []
+    for _ in range(repeat):
+        mujoco.mj_copyData(scratch, m, d)
+        t0 = time.perf_counter()
+        mujoco.mj_step(m, scratch, steps)
+        ts.append((time.perf_counter() - t0) / steps * 1e6)
+    return statistics.median(ts)
 
 
 def scene_bench(name: str, seconds: float = 10.0, warmup: float = 0.3) -> dict:
@@ -46,6 +83,10 @@ def scene_bench(name: str, seconds: float = 10.0, warmup: float = 0.3) -> dict:
     thread (``sctc.sim.liquid``): ``realtime_factor_one_core`` counts the CPU time of both
     threads, and ``liquid_moving_coupled`` times the same motion with the liquid kept in the
     robot's model (one thread, coupled at every step), for comparison.
+
+    Each run reports the spread of its 1 s windows' real-time factors
+    (``window_realtime_factor``) and, measured just before, ``reference_step_us``, a bare
+    ``mj_step`` of the same model: the machine's speed at the time.
     """
     sim = Simulation(load_scene(name))
     stack = ControllerStack()
@@ -59,7 +100,9 @@ def scene_bench(name: str, seconds: float = 10.0, warmup: float = 0.3) -> dict:
 
     if warmup > 0.0:
         run_closed_loop(sim, stack, warmup, params, target)
+    ref = reference_step_us(sim)
     out: dict = _timed(sim, stack, seconds, params, target)
+    out["reference_step_us"] = ref
     if name == "kitchen":
         out["liquid_moving"] = _liquid_bench(seconds)
         out["liquid_moving_coupled"] = _liquid_bench(seconds, cosim=False)
@@ -93,6 +136,8 @@ def _liquid_bench(seconds: float, cosim: bool = True) -> dict[str, float]:
         return H
 
     R0 = rel()
+    ref = reference_step_us(sim)
     res = _timed(sim, stack, seconds, hold, target)
+    res["reference_step_us"] = ref
     res["slip_m"] = float(np.linalg.norm(rel()[:3, 3] - R0[:3, 3]))
     return res

@@ -96,8 +96,9 @@ def test_the_liquid_moves_with_the_thermos_as_when_coupled():
     for local in (split, coupled):  # all 50 still inside the thermos
         assert np.all(np.hypot(local[:, 0], local[:, 1]) < 0.037)
         assert np.all((local[:, 2] > 0.1) & (local[:, 2] < 0.25))
-    # the liquid's centre in the thermos agrees within 5 mm (1.6 mm measured; the split
-    # liquid runs 10-20 ms behind)
+    # the liquid's centre in the thermos agrees within 5 mm (2.7 mm measured; the split liquid
+    # runs 20-40 ms behind; the liquid is chaotic: moving the containers' path by 1e-9 to
+    # 1e-6 m gives 2.7-3.8 mm)
     assert np.linalg.norm(split.mean(axis=0) - coupled.mean(axis=0)) < 0.005
     assert not np.any(sim.liquid.warnings)
 
@@ -142,9 +143,22 @@ def test_a_warning_in_the_liquid_model_is_raised_in_the_simulation():
     sim = Simulation(load_scene("kitchen"))
     sim.step(BLOCK_STEPS)  # the first block is submitted
     ch = sim.liquid.ch
-    ch.done.acquire()  # wait for it here; then the block "raised" a warning
-    ch.Ld.warning.number[int(mujoco.mjtWarning.mjWARN_BADQACC)] = 1
-    ch.done.release()  # hand the finished block back to the exchange
-    with pytest.raises(SimulationWarning, match="mjWARN_BADQACC"):
+    ch.wait()  # the worker is idle: the next exchange submits without collecting
+    ch.Ld.qvel[0] = 1e11  # beyond mjMAXVAL: MuJoCo warns (mjWARN_BADQVEL) and resets
+    mujoco.mj_getState(ch.L, ch.Ld, ch.state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    sim.step(BLOCK_STEPS)  # submits the block that meets it
+    with pytest.raises(SimulationWarning, match="mjWARN_BADQVEL"):
+        sim.step(BLOCK_STEPS)  # collects it
+    sim.liquid.close()
+
+
+def test_a_mujoco_error_in_the_liquid_model_is_raised_in_the_simulation():
+    sim = Simulation(load_scene("kitchen"))
+    sim.step(BLOCK_STEPS)
+    ch = sim.liquid.ch
+    ch.wait()
+    ch.L.opt.integrator = 99  # the liquid's mj_step fails: "invalid integrator"
+    sim.step(BLOCK_STEPS)
+    with pytest.raises(mujoco.FatalError, match="integrator"):
         sim.step(BLOCK_STEPS)
     sim.liquid.close()
