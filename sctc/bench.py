@@ -7,8 +7,9 @@
 * ``frontend``: ``parse_ms`` of the 200-line benchmark skill (target ≤ 100 ms).
 * ``controller``: ``step_us`` of interpolator + impedance + whole-body law.
 * ``scenes.<kitchen|drawer|door>``: ``realtime_factor`` with the controller in the loop (the
-  kitchen also with its liquid moving), the spread over 1 s windows, and the bare
-  ``mj_step`` time measured just before (the machine's speed at the time).
+  kitchen also with its liquid moving), the spread over 1 s windows, the bare ``mj_step``
+  time measured just before (the machine's speed at the time), the ``cycle`` that ran
+  (``compiled``: ``sctc.native``) and, for comparison, ``python_cycle_realtime_factor``.
 """
 
 from __future__ import annotations
@@ -151,6 +152,10 @@ def _scene_line(e: dict) -> str:
         s += f", slip {e['slip_m'] * 1e3:.1f} mm"
     if "reference_step_us" in e:
         s += f"; bare mj_step {e['reference_step_us']:.0f} us"
+    if e.get("cycle") == "python":
+        s += "; Python control cycle (the compiled one could not be built)"
+    elif "python_cycle_realtime_factor" in e:
+        s += f"; Python cycle {e['python_cycle_realtime_factor']:.1f}x"
     return s
 
 

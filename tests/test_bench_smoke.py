@@ -79,6 +79,9 @@ def test_bench_quick_controller_and_scenes():
         assert e["realtime_factor"] > 0 and e["reference_step_us"] > 0
         w = e["window_realtime_factor"]
         assert 0 < w["min"] <= w["median"] <= w["max"]
+        assert e["cycle"] == "compiled"  # .ci/run installs g++
+    for e in runs[:3]:  # the Python cycle's figure, for comparison
+        assert e["python_cycle_realtime_factor"] > 0
     moving = scenes["kitchen"]["liquid_moving"]
     assert moving["realtime_factor_one_core"] > 0 and moving["liquid_contacts"] > 50
     assert moving["slip_m"] < 0.005  # 1 s of tilting; the 10 s target is checked by the bench

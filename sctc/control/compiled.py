@@ -205,10 +205,17 @@ def native(f: ca.Function, cache_dir: Path | None = None) -> ca.Function:
     hash of its source, so each law compiles once per machine. Falls back to ``f`` itself
     (interpreted, same results) when no C compiler is available.
     """
+    lib = native_library(f, cache_dir)
+    return f if lib is None else ca.external(f.name(), str(lib))
+
+
+def native_library(f: ca.Function, cache_dir: Path | None = None) -> Path | None:
+    """The shared library of ``f`` compiled to C (see ``native``), or None without a C
+    compiler. It exports ``<name>`` and ``<name>_work``, CasADi's C calling convention."""
     cc = shutil.which("gcc") or shutil.which("cc")
     if cc is None:
         _LOG.info("no C compiler found: %s runs interpreted", f.name())
-        return f
+        return None
     cg = ca.CodeGenerator(f"{f.name()}.c", {"with_header": False})
     cg.add(f)
     source = cg.dump()
@@ -230,10 +237,10 @@ def native(f: ca.Function, cache_dir: Path | None = None) -> ca.Function:
             finally:
                 src.unlink(missing_ok=True)
             os.replace(tmp, lib)  # atomic: parallel processes may compile the same law
-        return ca.external(f.name(), str(lib))
-    except (OSError, RuntimeError, subprocess.CalledProcessError) as exc:
+        return lib
+    except (OSError, subprocess.CalledProcessError) as exc:
         _LOG.info("compiling %s failed (%s): it runs interpreted", f.name(), exc)
-        return f
+        return None
 
 
 class Buffered:

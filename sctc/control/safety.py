@@ -34,6 +34,12 @@ class SafetyMonitor:
         self.tripped = False
         self._count = 0
 
+    @property
+    def idle(self) -> bool:
+        """Neither counting crossings nor latched: an estimate under the threshold changes
+        nothing."""
+        return self._count == 0 and not self.tripped
+
     def check(self, force: float, threshold: float, time: float, phase: str = "") -> bool:
         """Feed one estimate [N]; returns True while tripped."""
         if self.tripped:

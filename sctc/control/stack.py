@@ -9,8 +9,10 @@ in CasADi (``sctc.control.compiled``); Pinocchio supplies kinematics and dynamic
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import NamedTuple
 
+import casadi as ca
 import numpy as np
 import pinocchio as pin
 
@@ -22,7 +24,7 @@ from sctc.control.compiled import (
     Buffered,
     build_law,
     build_observer,
-    native,
+    native_library,
 )
 from sctc.control.dynamics import RobotModel
 from sctc.control.hand import TORQUE_LIMITS as HAND_TORQUE_LIMITS
@@ -95,8 +97,16 @@ class ControllerStack:
         )
         damping = np.asarray(self.robot.model.damping, dtype=float)
         obs = build_observer(self.robot.nv, dt, observer_gain, damping)
+        # the compiled laws' shared libraries (None: interpreted), for sctc.native's cycle
+        self.law_library: Path | None = None
+        self.observer_library: Path | None = None
         if compiled:
-            law, obs = native(law), native(obs)
+            self.law_library = native_library(law)
+            self.observer_library = native_library(obs)
+            if self.law_library is not None:
+                law = ca.external(law.name(), str(self.law_library))
+            if self.observer_library is not None:
+                obs = ca.external(obs.name(), str(self.observer_library))
         self._law = Buffered(law)
         # the observer reads the velocity and the Jacobian the law was given
         self._obs = Buffered(obs, shared={2: self._law.args[2], 6: self._law.args[1]})
@@ -127,10 +137,15 @@ class ControllerStack:
         self._q_null_default = ARM_HOME.copy()
         self._started = False
         self._obs_fresh = True
-        self._hand_now: np.ndarray | None = None  # ramped hand joint targets [rad]
+        # ramped hand joint targets [rad] and their goal (fixed arrays: sctc.native reads them)
+        self._hand_now = np.zeros(len(HAND_ACTUATED))
+        self._hand_set = False  # _hand_now holds a phase's targets
         self._hand_goal = np.zeros(len(HAND_ACTUATED))
         self._hand_ramping = False  # _hand_now has not reached _hand_goal yet
         self._H_tcp = np.eye(4)  # the measured tcp pose of the last control()
+        # the compiled cycle driving this stack (sctc.native), kept by run_closed_loop;
+        # False: it cannot be built here
+        self.native: object = None
 
     # ------------------------------------------------------------------ lifecycle
     def reset(self, state: RobotState) -> np.ndarray:
@@ -143,7 +158,7 @@ class ControllerStack:
         self._set_base(0.0, 0.0)
         self._heading = None
         self._params = None
-        self._hand_now = None
+        self._hand_set = False
         self._hand_ramping = False
         self.safety.reset()
         self._q_null_default = state.q[_ARM].copy()
@@ -214,9 +229,10 @@ class ControllerStack:
         wb[WB.index("hold")] = float(b.hold_heading)
         wb[WB.index("px")], wb[WB.index("py")] = box_lever(b, self.wb_cfg)
         qt, k = self.hand.targets(params.hand, state.q[_HAND_IDX])
-        self._hand_goal = qt
-        if self._hand_now is None:  # the first phase: start from where the fingers are
-            self._hand_now = np.array(state.q[_HAND_IDX], dtype=float)
+        np.copyto(self._hand_goal, qt)
+        if not self._hand_set:  # the first phase: start from where the fingers are
+            np.copyto(self._hand_now, state.q[_HAND_IDX])
+            self._hand_set = True
         a[13][0:15] = self._hand_now
         a[13][15:30] = k
         self._hand_ramping = not np.array_equal(self._hand_now, qt)
@@ -307,10 +323,26 @@ class ControllerStack:
         """One 1 kHz cycle: target tcp pose (4x4 world) and phase parameters -> commands."""
         tau, base, htau, H_cmd, J, g = self.control(H_tar, params, state)
         wrench = self.observe(state)
+        return self.finish(tau, base, htau, H_cmd, wrench, g, params, state.time, phase)
+
+    def finish(
+        self,
+        tau: np.ndarray,
+        base: BaseCommand,
+        htau: np.ndarray,
+        H_cmd: np.ndarray,
+        wrench: np.ndarray,
+        g: np.ndarray,
+        params: ControllerParams,
+        time: float,
+        phase: str,
+    ) -> StackOutput:
+        """The cycle's safety check and output, after ``control`` and ``observe`` (whose
+        results these are; ``time`` [s] is the measured state's)."""
         fx, fy, fz = wrench[:3].tolist()
         force = math.sqrt(fx * fx + fy * fy + fz * fz)
         H = self._H_tcp
-        if self.safety.check(force, params.safety_force, state.time, phase):
+        if self.safety.check(force, params.safety_force, time, phase):
             tau = g[_ARM].copy()
             base = BaseCommand(0.0, 0.0)
             self._set_base(0.0, 0.0)

@@ -12,23 +12,26 @@ import numpy as np
 from sctc.control.spatial import skew
 from sctc.control.stack import ControllerStack
 from sctc.ir import ControllerParams, HandCommand
+from sctc.native.cycle import NativeCycle
 from sctc.sim.runner import run_closed_loop
 from sctc.sim.scene import load_scene
 from sctc.sim.simulation import Simulation
 
 WINDOW = 1.0  # [s] of simulated time per timing window
+PYTHON_SECONDS = 3.0  # [s] simulated with the Python cycle after each scene, for comparison
 
 
-def _timed(sim, stack, seconds, params, target) -> dict[str, float]:
+def _timed(sim, stack, seconds, params, target, native: bool = True) -> dict:
     """Run ``seconds`` in windows of ``WINDOW``: the whole run's figures, and the spread of
-    the windows' real-time factors (on a shared machine the speed drifts within a run)."""
+    the windows' real-time factors (on a shared machine the speed drifts within a run).
+    ``cycle`` names the control cycle that ran: "compiled" (``sctc.native``) or "python"."""
     t0, c0 = time.perf_counter(), time.process_time()
     n = max(1, int(round(seconds / WINDOW)))
     windows = []
     steps, res = 0, None
     for _ in range(n):
         w0 = time.perf_counter()
-        res = run_closed_loop(sim, stack, seconds / n, params, target)
+        res = run_closed_loop(sim, stack, seconds / n, params, target, native=native)
         windows.append(res.sim_time / (time.perf_counter() - w0))
         steps += res.steps
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
@@ -39,6 +42,7 @@ def _timed(sim, stack, seconds, params, target) -> dict[str, float]:
         "wall_seconds": wall,
         "us_per_step": wall / steps * 1e6,
         "contacts": int(sim.data.ncon),
+        "cycle": "compiled" if native and isinstance(stack.native, NativeCycle) else "python",
         "window_realtime_factor": {
             "min": min(windows),
             "median": statistics.median(windows),
@@ -93,7 +97,7 @@ def scene_bench(name: str, seconds: float = 10.0, warmup: float = 0.3) -> dict:
     H0 = stack.reset(sim.state())
     params = ControllerParams()
 
-    def target(t: float, _state) -> np.ndarray:
+    def target(t: float) -> np.ndarray:
         H = H0.copy()
         H[:3, 3] += 0.03 * np.array([np.sin(0.5 * t), 0.0, np.sin(0.3 * t)])
         return H
@@ -103,6 +107,9 @@ def scene_bench(name: str, seconds: float = 10.0, warmup: float = 0.3) -> dict:
     ref = reference_step_us(sim)
     out: dict = _timed(sim, stack, seconds, params, target)
     out["reference_step_us"] = ref
+    if out["cycle"] == "compiled":  # the same run on, with the Python cycle, for comparison
+        py = _timed(sim, stack, PYTHON_SECONDS, params, target, native=False)
+        out["python_cycle_realtime_factor"] = py["realtime_factor"]
     if name == "kitchen":
         out["liquid_moving"] = _liquid_bench(seconds)
         out["liquid_moving_coupled"] = _liquid_bench(seconds, cosim=False)
@@ -126,7 +133,7 @@ def _liquid_bench(seconds: float, cosim: bool = True) -> dict[str, float]:
     K = skew(G[:3, 2])
     RG, KG, K2G = G[:3, :3], K @ G[:3, :3], K @ K @ G[:3, :3]
 
-    def target(t: float, _state) -> np.ndarray:
+    def target(t: float) -> np.ndarray:
         s = t - t_start
         ramp = min(1.0, s / 2.0)
         a = math.radians(40.0) * ramp * math.sin(0.8 * s)  # [rad]

@@ -10,9 +10,8 @@ import numpy as np
 from sctc.control.stack import ControllerStack, StackOutput
 from sctc.ir import ControllerParams
 from sctc.sim.simulation import Simulation
-from sctc.sim.state import RobotState
 
-TargetFn = Callable[[float, RobotState], np.ndarray]
+TargetFn = Callable[[float], np.ndarray]  # time [s] -> tcp target pose (4x4, world)
 
 
 class RunResult(NamedTuple):
@@ -28,20 +27,40 @@ def run_closed_loop(
     params: ControllerParams,
     target: np.ndarray | TargetFn,
     phase: str = "",
+    native: bool = True,
 ) -> RunResult:
     """Step ``sim`` for ``seconds`` with ``stack`` at every physics step (1 kHz).
 
-    ``target`` is a fixed tcp pose (4x4) or a function of (time [s], state) returning one.
+    ``target`` is a fixed tcp pose (4x4) or a function of time [s] returning one.
+    With ``native`` the cycle runs compiled (``sctc.native``, same results) where it can be
+    built; the compiled cycle is kept on the stack for the next call.
     """
     steps = int(round(seconds / sim.dt))
+    if steps < 1:
+        raise ValueError("seconds must cover at least one step")
     fixed = target if isinstance(target, np.ndarray) else None
+    cycle = _cycle(sim, stack) if native else None
+    if cycle is not None:
+        step = cycle.step
+        data = sim.data
+        for _ in range(steps):
+            step(fixed if fixed is not None else target(data.time), params, phase)
+        return RunResult(steps, steps * sim.dt, cycle.output())
     out = None
     for _ in range(steps):
         state = sim.state()
-        H = fixed if fixed is not None else target(state.time, state)
+        H = fixed if fixed is not None else target(state.time)
         out = stack.step(H, params, state, phase)
         sim.apply(out)
         sim.step()
-    if out is None:
-        raise ValueError("seconds must cover at least one step")
     return RunResult(steps, steps * sim.dt, out)
+
+
+def _cycle(sim: Simulation, stack: ControllerStack):
+    from sctc.native.cycle import native_cycle
+
+    cached = stack.native
+    if cached is None or (cached is not False and cached.sim is not sim):
+        cached = native_cycle(sim, stack) or False
+        stack.native = cached
+    return cached or None

@@ -109,7 +109,7 @@ def _tilt_run(cosim: bool, seconds: float = 3.0):
     K = skew(G[:3, 2])
     t0 = sim.time
 
-    def target(t: float, _state) -> np.ndarray:
+    def target(t: float) -> np.ndarray:
         s = t - t0
         a = math.radians(40.0) * min(1.0, s / 1.5) * math.sin(1.2 * s)  # [rad]
         H = G.copy()

@@ -1,0 +1,182 @@
+"""The 1 kHz control cycle, compiled: ``ControllerStack.step`` and ``Simulation.step`` in C++.
+
+A Python cycle spends about as long in the interpreter (state readout, ~30 numpy and
+Pinocchio calls, the commands) as MuJoCo spends stepping EDAN. ``NativeCycle`` runs the same
+cycle in ``cycle.cpp``: MuJoCo's state read from ``MjData``, Pinocchio's kinematics and
+dynamics (the controller's model, copied from the Python one), the CasADi-generated laws,
+the commands, ``mj_step``. It works on the numpy buffers the stack binds to its laws, so the
+Python and the compiled cycle share their state and results agree to the last bit
+(tests/native/test_cycle.py).
+
+Rare cycles run in Python, through the stack itself: a phase change, the heading capture,
+the observer's first cycle, and any cycle in which the safety monitor has something to
+decide (an estimate over the threshold, a count, a latch).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import logging
+
+import numpy as np
+
+from sctc.control.stack import ControllerStack, StackOutput
+from sctc.control.whole_body import BaseCommand
+from sctc.ir import ControllerParams
+from sctc.native.build import NativeUnavailable, load
+from sctc.sim.simulation import Simulation
+
+_LOG = logging.getLogger("sctc.native")
+_ARM = slice(3, 10)
+
+
+def _ints(a) -> ctypes.Array:
+    return (ctypes.c_int * len(a))(*(int(x) for x in a))
+
+
+def _ptrs(arrays: list[np.ndarray]) -> ctypes.Array:
+    for a in arrays:
+        if not (a.flags["C_CONTIGUOUS"] and a.dtype == np.float64):
+            raise ValueError("CasADi buffers must be C-contiguous float64 arrays")
+    return (ctypes.c_void_p * len(arrays))(*(a.ctypes.data for a in arrays))
+
+
+class NativeCycle:
+    """``stack`` driving ``sim``, one compiled cycle per ``step``.
+
+    ``NativeUnavailable`` if the cycle cannot be built (no C++ compiler, no headers, the
+    stack's laws interpreted); ``native_cycle`` returns None then.
+    """
+
+    def __init__(self, sim: Simulation, stack: ControllerStack) -> None:
+        if stack.law_library is None or stack.observer_library is None:
+            raise NativeUnavailable("the stack's laws run interpreted (no C compiler found)")
+        self.sim, self.stack = sim, stack
+        dll = load()
+        law_so = ctypes.CDLL(str(stack.law_library))
+        obs_so = ctypes.CDLL(str(stack.observer_library))
+        law, obs = stack._law, stack._obs
+        ix, rm = sim.index, stack.robot
+        fn = lambda so, name: ctypes.cast(getattr(so, name), ctypes.c_void_p)  # noqa: E731
+        from sctc.control.compiled import WB
+
+        self._keep = [
+            _ints(ix.qpos), _ints(ix.dof), _ints(ix.arm_torque_sensor), _ints(ix.arm_act),
+            _ints(ix.hand_act), _ints(ix.base_act),
+            _ptrs(law.args), _ptrs(law.res), _ptrs(obs.args), _ptrs(obs.res),
+            law_so, obs_so,
+        ]  # fmt: skip
+        k = self._keep
+        err = ctypes.create_string_buffer(1024)
+        self._handle = dll.sctc_cycle_new(
+            rm.model.saveToString().encode(), sim.model._address, sim.data._address,
+            int(rm.tcp), int(rm.nv), k[0], k[1], k[2], k[3], k[4], k[5],
+            int(ix.chair_site), int(ix.qpos[2]), WB.index("prev_v"), WB.index("prev_w"),
+            fn(law_so, "sctc_law"), fn(law_so, "sctc_law_work"), k[6], k[7],
+            fn(obs_so, "sctc_observer"), fn(obs_so, "sctc_observer_work"), k[8], k[9],
+            stack._hand_now.ctypes.data, stack._hand_goal.ctypes.data, err, len(err),
+        )  # fmt: skip
+        if not self._handle:
+            raise NativeUnavailable(f"the native cycle refused the scene: {err.value.decode()}")
+        self._free = dll.sctc_cycle_free
+        self._step = dll.sctc_cycle_step
+        self._force = ctypes.c_double(0.0)
+        self._force_ptr = ctypes.addressof(self._force)
+        self._H_tar = law.args[5]
+        self._ramp = stack.hand.cfg.target_rate * stack.dt  # [rad] per cycle
+        self._ready: ControllerParams | None = None  # params the compiled cycle may run with
+        self._last: StackOutput | None = None
+        self.native_cycles = 0
+        self.python_cycles = 0
+
+    def __del__(self) -> None:
+        handle = getattr(self, "_handle", None)
+        if handle:
+            self._free(handle)
+            self._handle = None
+
+    def step(self, H_tar: np.ndarray, params: ControllerParams, phase: str = "") -> None:
+        """One 1 ms cycle toward tcp target ``H_tar`` (4x4, world) with ``params``; raises
+        ``SimulationWarning`` as ``Simulation.step`` does."""
+        st = self.stack
+        if params is not self._ready or params is not st._params or st._obs_fresh:
+            self._python(H_tar, params, phase)
+            return
+        np.copyto(self._H_tar, H_tar)
+        ramping = st._hand_ramping
+        rc = self._step(
+            self._handle,
+            params.safety_force,
+            not st.safety.idle,
+            self._ramp if ramping else 0.0,
+            self._force_ptr,
+        )
+        if ramping:
+            st._hand_ramping = not np.array_equal(st._hand_now, st._hand_goal)
+        if rc == 1:
+            self._safety(params, phase)
+            return
+        if rc < 0:
+            raise RuntimeError("the compiled control law failed to evaluate")
+        self._last = None
+        self.native_cycles += 1
+        sim = self.sim
+        if sim.liquid is not None:
+            sim.liquid.after_step()
+            sim.check_warnings()
+        elif rc == 2:
+            sim.check_warnings()
+
+    def _python(self, H_tar: np.ndarray, params: ControllerParams, phase: str) -> None:
+        sim, st = self.sim, self.stack
+        out = st.step(H_tar, params, sim.state(), phase)
+        sim.apply(out)
+        sim.step()
+        self._last = out
+        self.python_cycles += 1
+        b = params.whole_body
+        holds = b.enabled and b.hold_heading
+        ok = st._params is params and (st._heading is not None or not holds)
+        self._ready = params if ok else None
+
+    def _safety(self, params: ControllerParams, phase: str) -> None:
+        """The compiled cycle computed everything but left the decision to the monitor."""
+        sim, st = self.sim, self.stack
+        law, obs = st._law, st._obs
+        tau, IPn, _, base, htau, _ = law.res
+        st._H_tcp = law.args[0].copy()
+        out = st.finish(
+            tau, BaseCommand(float(base[0]), float(base[1])), htau, IPn, obs.res[1],
+            law.args[9], params, sim.time, phase,
+        )  # fmt: skip
+        sim.apply(out)
+        sim.step()
+        self._last = out
+        self.python_cycles += 1
+
+    def output(self) -> StackOutput:
+        """The last cycle's commands and estimates (copies)."""
+        if self._last is not None:
+            return self._last
+        st = self.stack
+        law, obs = st._law, st._obs
+        tau, IPn, _, base, htau, _ = law.res
+        return StackOutput(
+            tau.copy(), BaseCommand(float(base[0]), float(base[1])), htau.copy(), IPn.copy(),
+            law.args[0].copy(), obs.res[1].copy(), st.safety.tripped,
+        )  # fmt: skip
+
+
+def native_cycle(sim: Simulation, stack: ControllerStack) -> NativeCycle | None:
+    """A ``NativeCycle``, or None (logged once) where it cannot be built."""
+    try:
+        return NativeCycle(sim, stack)
+    except NativeUnavailable as exc:
+        global _WARNED
+        if not _WARNED:
+            _LOG.warning("%s: the control cycle runs in Python", exc)
+            _WARNED = True
+        return None
+
+
+_WARNED = False
