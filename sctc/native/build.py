@@ -139,5 +139,7 @@ def load(cache_dir: Path | None = None) -> ctypes.CDLL:
         dll.sctc_cycle_free.argtypes = [vp]
         dll.sctc_cycle_step.restype = ctypes.c_int
         dll.sctc_cycle_step.argtypes = [vp, ctypes.c_double, ctypes.c_int, ctypes.c_double, vp]
+        dll.sctc_cycle_error.restype = ctypes.c_char_p
+        dll.sctc_cycle_error.argtypes = [vp]
         _LOADED[path] = dll
     return dll

@@ -192,11 +192,11 @@ void sctc_cycle_free(void* handle) { delete static_cast<Cycle*>(handle); }
 // One cycle. Returns 0: commands applied and MuJoCo stepped; 1: the safety monitor has to
 // decide (``force`` > ``threshold`` [N], or ``busy``: it is counting or latched), nothing
 // applied, MuJoCo not stepped, the laws' outputs are in their arrays; 2: stepped, and MuJoCo
-// raised a warning; -1: a CasADi function failed. ``force_out`` receives the estimated
-// external force [N] at the tcp. With ``ramp`` > 0 [rad] the hand's targets first move that
-// far toward their goal (ControllerStack.control's ramp).
-int sctc_cycle_step(void* handle, double threshold, int busy, double ramp, double* force_out) {
-  Cycle& c = *static_cast<Cycle*>(handle);
+// raised a warning; -1: a CasADi function failed; -2: Pinocchio or MuJoCo raised an error
+// (sctc_cycle_error says which). ``force_out`` receives the estimated external force [N] at
+// the tcp. With ``ramp`` > 0 [rad] the hand's targets first move that far toward their goal
+// (ControllerStack.control's ramp).
+static int step(Cycle& c, double threshold, int busy, double ramp, double* force_out) {
   const mjModel* m = c.m;
   mjData* d = c.d;
   const int nv = c.nv;
@@ -278,5 +278,19 @@ int sctc_cycle_step(void* handle, double threshold, int busy, double ramp, doubl
   }
   return 0;
 }
+
+int sctc_cycle_step(void* handle, double threshold, int busy, double ramp, double* force_out) {
+  Cycle& c = *static_cast<Cycle*>(handle);
+  try {  // no exception may cross into the caller: MuJoCo's error handler throws one
+    return step(c, threshold, busy, ramp, force_out);
+  } catch (const std::exception& exc) {
+    c.error = exc.what();
+  } catch (...) {
+    c.error = "unknown error";
+  }
+  return -2;
+}
+
+const char* sctc_cycle_error(void* handle) { return static_cast<Cycle*>(handle)->error.c_str(); }
 
 }  // extern "C"

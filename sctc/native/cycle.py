@@ -18,6 +18,7 @@ from __future__ import annotations
 import ctypes
 import logging
 
+import mujoco
 import numpy as np
 
 from sctc.control.stack import ControllerStack, StackOutput
@@ -78,6 +79,7 @@ class NativeCycle:
         )  # fmt: skip
         if not self._handle:
             raise NativeUnavailable(f"the native cycle refused the scene: {err.value.decode()}")
+        self._dll = dll
         self._free = dll.sctc_cycle_free
         self._step = dll.sctc_cycle_step
         self._force = ctypes.c_double(0.0)
@@ -117,7 +119,7 @@ class NativeCycle:
             self._safety(params, phase)
             return
         if rc < 0:
-            raise RuntimeError("the compiled control law failed to evaluate")
+            raise self._error(rc)
         self._last = None
         self.native_cycles += 1
         sim = self.sim
@@ -126,6 +128,12 @@ class NativeCycle:
             sim.check_warnings()
         elif rc == 2:
             sim.check_warnings()
+
+    def _error(self, rc: int) -> Exception:
+        if rc == -1:
+            return RuntimeError("the compiled control law or observer failed to evaluate")
+        why = self._dll.sctc_cycle_error(self._handle).decode(errors="replace")
+        return mujoco.FatalError(f"in the compiled control cycle at t={self.sim.time:.3f} s: {why}")
 
     def _python(self, H_tar: np.ndarray, params: ControllerParams, phase: str) -> None:
         sim, st = self.sim, self.stack
