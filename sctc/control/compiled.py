@@ -195,6 +195,8 @@ def build_observer(
         "sctc_observer",
         [Mt, Mpt, v, tau, nle, state, Jt],
         [ca.densify(ca.vertcat(integral, r)), ca.densify(F)],
+        ["Mt", "Mpt", "v", "tau", "nle", "state", "Jt"],
+        ["state_next", "F"],
     )
 
 

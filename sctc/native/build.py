@@ -103,16 +103,16 @@ def library(cache_dir: Path | None = None) -> Path:
     lib = folder / f"sctc_cycle_{digest}.so"
     if lib.exists():
         return lib
-    folder.mkdir(parents=True, exist_ok=True)
     tmp = folder / f"sctc_cycle_{digest}_{os.getpid()}.so"
     _LOG.warning("compiling sctc's native control cycle (once per machine, about a minute)")
     try:
+        folder.mkdir(parents=True, exist_ok=True)
         subprocess.run(command(tc, SOURCE, tmp), check=True, capture_output=True, text=True)
+        os.replace(tmp, lib)  # atomic: parallel processes may build the same library
     except (OSError, subprocess.CalledProcessError) as exc:
         tmp.unlink(missing_ok=True)
         detail = getattr(exc, "stderr", "") or str(exc)
         raise NativeUnavailable(f"compiling {SOURCE.name} failed: {detail[-2000:]}") from exc
-    os.replace(tmp, lib)  # atomic: parallel processes may build the same library
     return lib
 
 
@@ -124,7 +124,10 @@ def load(cache_dir: Path | None = None) -> ctypes.CDLL:
     path = library(cache_dir)
     dll = _LOADED.get(path)
     if dll is None:
-        dll = ctypes.CDLL(str(path))
+        try:
+            dll = ctypes.CDLL(str(path))
+        except OSError as exc:  # a library the installed wheels no longer match, say
+            raise NativeUnavailable(f"loading {path} failed: {exc}") from exc
         vp, ip, dp = ctypes.c_void_p, ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_void_p)
         dll.sctc_cycle_new.restype = vp
         dll.sctc_cycle_new.argtypes = [

@@ -21,6 +21,7 @@ import logging
 import mujoco
 import numpy as np
 
+from sctc.control.compiled import WB
 from sctc.control.stack import ControllerStack, StackOutput
 from sctc.control.whole_body import BaseCommand
 from sctc.ir import ControllerParams
@@ -29,6 +30,16 @@ from sctc.sim.simulation import Simulation
 
 _LOG = logging.getLogger("sctc.native")
 _ARM = slice(3, 10)
+
+
+# the inputs cycle.cpp binds by position (sctc.control.compiled.build_law, build_observer)
+LAW_INPUTS = ("Ht", "Jt", "v", "IPt", "ipv", "HTt", "gains", "q", "qn", "g", "lim", "HCt", "wb",
+              "hand", "hand_lim")  # fmt: skip
+OBSERVER_INPUTS = ("Mt", "Mpt", "v", "tau", "nle", "state", "Jt")
+
+
+def _symbol(so: ctypes.CDLL, name: str) -> ctypes.c_void_p:
+    return ctypes.cast(getattr(so, name), ctypes.c_void_p)
 
 
 def _ints(a) -> ctypes.Array:
@@ -54,13 +65,17 @@ class NativeCycle:
             raise NativeUnavailable("the stack's laws run interpreted (no C compiler found)")
         self.sim, self.stack = sim, stack
         dll = load()
-        law_so = ctypes.CDLL(str(stack.law_library))
-        obs_so = ctypes.CDLL(str(stack.observer_library))
+        try:
+            law_so = ctypes.CDLL(str(stack.law_library))
+            obs_so = ctypes.CDLL(str(stack.observer_library))
+        except OSError as exc:
+            raise NativeUnavailable(f"loading the compiled laws failed: {exc}") from exc
         law, obs = stack._law, stack._obs
         ix, rm = sim.index, stack.robot
-        fn = lambda so, name: ctypes.cast(getattr(so, name), ctypes.c_void_p)  # noqa: E731
-        from sctc.control.compiled import WB
-
+        for f, names in ((law.f, LAW_INPUTS), (obs.f, OBSERVER_INPUTS)):
+            if f.name_in() != list(names):
+                raise NativeUnavailable(f"{f.name()}'s inputs changed: update cycle.cpp")
+        fn = _symbol
         self._keep = [
             _ints(ix.qpos), _ints(ix.dof), _ints(ix.arm_torque_sensor), _ints(ix.arm_act),
             _ints(ix.hand_act), _ints(ix.base_act),
