@@ -190,7 +190,9 @@ def format_table(result: dict) -> str:
             lines.append(f"scenes.{name:8s} {e}")
             continue
         target = SCENE_TARGETS.get(name)
-        goal = f" (target ≥ {target:g}x)" if target else ""
+        quick = (result.get("machine") or {}).get("quick")
+        span = " over 10 s; --quick times 1 s from a scene still settling" if quick else ""
+        goal = f" (target ≥ {target:g}x{span})" if target else ""
         lines.append(f"scenes.{name:8s} {_scene_line(e)}{goal}")
         for sub in ("liquid_moving", "liquid_moving_coupled"):
             if sub in e:
