@@ -11,11 +11,10 @@
   <include file="../edan/scene.xml"/>
 
   <!-- the resting liquid sleeps until something touches the thermos.
-       Speed (see models/edan/README.md, "Kitchen"): no noslip pass here, whose constraint
-       projection cost as much as the liquid's collisions, and instead a stiffer elliptic
-       friction cone (impratio 100) and torsional friction 0.05 on the thermos keep the contact
-       grasp from creeping (under 5 mm over 10 s of tilting). -->
-  <option noslip_iterations="0" impratio="100">
+       A stiffer elliptic friction cone (impratio 100) and torsional friction 0.05 on the
+       thermos keep the contact grasp from creeping; the noslip pass (EDAN's 5 iterations)
+       holds the chair's dry friction under a push (models/edan/README.md, "Kitchen"). -->
+  <option impratio="100">
     <flag sleep="enable"/>
   </option>
 

@@ -122,6 +122,7 @@ def split_liquid(spec: mujoco.MjSpec, liquid_dt: float = LIQUID_DT) -> mujoco.Mj
     liq.option.timestep = liquid_dt
     liq.option.solver = mujoco.mjtSolver.mjSOL_CG
     liq.option.iterations = LIQUID_ITERATIONS
+    liq.option.noslip_iterations = 0  # the kitchen's is for the chair and the grasp
     # No midphase: a sphere is a body of one geom, so the midphase's only work here is to walk
     # a container's tree of 14 geoms for every sphere near it, which costs more than the
     # sphere-box tests it saves (9-13 % of a liquid step; the contacts are the same, bitwise)

@@ -3,6 +3,7 @@ door frame, which leaves it 11 cm of margin, without touching it."""
 
 import mujoco
 import numpy as np
+import pytest
 
 from sctc.control import ControllerStack
 from sctc.control.spatial import yaw_of
@@ -48,10 +49,11 @@ def test_chair_follows_through_the_door_holding_its_heading():
     assert not out.tripped and not np.any(d.warning.number)
 
 
-def test_chair_stands_still_under_the_arms_push_and_still_drives():
+@pytest.mark.parametrize("scene", ["door", "drawer", "kitchen"])
+def test_chair_stands_still_under_the_arms_push_and_still_drives(scene):
     """A real chair's wheels do not slide sideways under a 50 N push: the base holds its pose
     when not commanded (joint friction), and the drive still tracks its commands."""
-    sim = Simulation(load_scene("door"))
+    sim = Simulation(load_scene(scene))
     m, d, ix = sim.model, sim.data, sim.index
     stack = ControllerStack()
     H0 = stack.reset(sim.state())
@@ -65,8 +67,10 @@ def test_chair_stands_still_under_the_arms_push_and_still_drives():
     drift = d.qpos[ix.qpos[:3]] - q0
     assert abs(drift[0]) < 1e-4 and abs(drift[1]) < 1e-4 and abs(drift[2]) < 1e-4, drift
     d.xfrc_applied[body] = 0.0
-    for cmd, k in (((0.1, 0.0), 0), ((0.0, 0.1), 2)):  # forward [m/s], yaw rate [rad/s]
+    v = -0.1 if scene == "kitchen" else 0.1  # the kitchen's table is 7 cm ahead of the chair
+    for cmd, k in (((v, 0.0), 0), ((0.0, 0.1), 2)):  # forward [m/s], yaw rate [rad/s]
         for _ in range(1000):
             sim.drive(*cmd)
             sim.step()
-        assert abs(d.qvel[ix.dof[k]] - cmd[k // 2]) < 0.02 * cmd[k // 2], (cmd, d.qvel[ix.dof[:3]])
+        want = cmd[k // 2]
+        assert abs(d.qvel[ix.dof[k]] - want) < 0.02 * abs(want), (cmd, d.qvel[ix.dof[:3]])
