@@ -146,7 +146,7 @@ def _scene_line(e: dict) -> str:
     w = e.get("window_realtime_factor")
     if w:
         s += f" (1 s windows {w['min']:.1f}-{w['max']:.1f}x)"
-    if "realtime_factor_one_core" in e:
+    if "liquid_contacts" in e:
         s += f", {e['realtime_factor_one_core']:.1f}x counting both threads"
     if "slip_m" in e:
         s += f", slip {e['slip_m'] * 1e3:.1f} mm"

@@ -82,6 +82,8 @@ def test_bench_quick_controller_and_scenes():
         assert e["cycle"] == "compiled"  # .ci/run installs g++
     for e in runs[:3]:  # the Python cycle's figure, for comparison
         assert e["python_cycle_realtime_factor"] > 0
+    for e in runs[:2]:  # the drawer and the door run on one thread: CPU time ~ wall time
+        assert e["realtime_factor_one_core"] > 0.8 * e["realtime_factor"]
     moving = scenes["kitchen"]["liquid_moving"]
     assert moving["realtime_factor_one_core"] > 0 and moving["liquid_contacts"] > 50
     assert moving["slip_m"] < 0.005  # 1 s of tilting; the 10 s target is checked by the bench

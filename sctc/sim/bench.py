@@ -49,9 +49,10 @@ def _timed(sim, stack, seconds, params, target, native: bool = True) -> dict:
             "max": max(windows),
         },
     }
-    if sim.liquid is not None:  # the liquid steps on a second thread: CPU time of both
-        out["cpu_seconds"] = cpu
-        out["realtime_factor_one_core"] = sim_time / cpu
+    # CPU time of the process: with the liquid, of both threads (it steps on a second one)
+    out["cpu_seconds"] = cpu
+    out["realtime_factor_one_core"] = sim_time / cpu
+    if sim.liquid is not None:
         out["liquid_contacts"] = int(sim.liquid.ch.Ld.ncon)
     return out
 
