@@ -10,6 +10,7 @@ package versions; the first build takes about a minute (Pinocchio's headers are 
 from __future__ import annotations
 
 import ctypes
+import functools
 import hashlib
 import logging
 import os
@@ -116,33 +117,31 @@ def library(cache_dir: Path | None = None) -> Path:
     return lib
 
 
-_LOADED: dict[Path, ctypes.CDLL] = {}
-
-
 def load(cache_dir: Path | None = None) -> ctypes.CDLL:
     """The compiled cycle, loaded, with its functions' C signatures declared."""
-    path = library(cache_dir)
-    dll = _LOADED.get(path)
-    if dll is None:
-        try:
-            dll = ctypes.CDLL(str(path))
-        except OSError as exc:  # a library the installed wheels no longer match, say
-            raise NativeUnavailable(f"loading {path} failed: {exc}") from exc
-        vp, ip, dp = ctypes.c_void_p, ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_void_p)
-        dll.sctc_cycle_new.restype = vp
-        dll.sctc_cycle_new.argtypes = [
-            ctypes.c_char_p, vp, vp, ctypes.c_int, ctypes.c_int,  # model, m, d, tcp, nv
-            ip, ip, ip, ip, ip, ip,  # qpos, dof, arm sensors, arm/hand/base actuators
-            ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,  # chair, yaw, prev v/w
-            vp, vp, dp, dp, vp, vp, dp, dp,  # law fn, work, in, out; observer fn, work, in, out
-            vp, vp,  # the stack's ramped hand targets and their goal
-            ctypes.c_char_p, ctypes.c_int,  # error message buffer
-        ]  # fmt: skip
-        dll.sctc_cycle_free.restype = None
-        dll.sctc_cycle_free.argtypes = [vp]
-        dll.sctc_cycle_step.restype = ctypes.c_int
-        dll.sctc_cycle_step.argtypes = [vp, ctypes.c_double, ctypes.c_int, ctypes.c_double, vp]
-        dll.sctc_cycle_error.restype = ctypes.c_char_p
-        dll.sctc_cycle_error.argtypes = [vp]
-        _LOADED[path] = dll
+    return _open(library(cache_dir))
+
+
+@functools.cache
+def _open(path: Path) -> ctypes.CDLL:
+    try:
+        dll = ctypes.CDLL(str(path))
+    except OSError as exc:  # a library the installed wheels no longer match, say
+        raise NativeUnavailable(f"loading {path} failed: {exc}") from exc
+    vp, ip, dp = ctypes.c_void_p, ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_void_p)
+    dll.sctc_cycle_new.restype = vp
+    dll.sctc_cycle_new.argtypes = [
+        ctypes.c_char_p, vp, vp, ctypes.c_int, ctypes.c_int,  # model, m, d, tcp, nv
+        ip, ip, ip, ip, ip, ip,  # qpos, dof, arm sensors, arm/hand/base actuators
+        ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,  # chair, yaw, prev v/w
+        vp, vp, dp, dp, vp, vp, dp, dp,  # law fn, work, in, out; observer fn, work, in, out
+        vp, vp,  # the stack's ramped hand targets and their goal
+        ctypes.c_char_p, ctypes.c_int,  # error message buffer
+    ]  # fmt: skip
+    dll.sctc_cycle_free.restype = None
+    dll.sctc_cycle_free.argtypes = [vp]
+    dll.sctc_cycle_step.restype = ctypes.c_int
+    dll.sctc_cycle_step.argtypes = [vp, ctypes.c_double, ctypes.c_int, ctypes.c_double, vp]
+    dll.sctc_cycle_error.restype = ctypes.c_char_p
+    dll.sctc_cycle_error.argtypes = [vp]
     return dll

@@ -6,7 +6,7 @@ cycle in ``cycle.cpp``: MuJoCo's state read from ``MjData``, Pinocchio's kinemat
 dynamics (the controller's model, copied from the Python one), the CasADi-generated laws,
 the commands, ``mj_step``. It works on the numpy buffers the stack binds to its laws, so the
 Python and the compiled cycle share their state and results agree to the last bit
-(tests/native/test_cycle.py).
+(tests/sim/test_native_cycle.py).
 
 Rare cycles run in Python, through the stack itself: a phase change, the heading capture,
 the observer's first cycle, and any cycle in which the safety monitor has something to
@@ -29,7 +29,6 @@ from sctc.native.build import NativeUnavailable, load
 from sctc.sim.simulation import Simulation
 
 _LOG = logging.getLogger("sctc.native")
-_ARM = slice(3, 10)
 
 
 # the inputs cycle.cpp binds by position (sctc.control.compiled.build_law, build_observer)
@@ -191,15 +190,9 @@ class NativeCycle:
 
 
 def native_cycle(sim: Simulation, stack: ControllerStack) -> NativeCycle | None:
-    """A ``NativeCycle``, or None (logged once) where it cannot be built."""
+    """A ``NativeCycle``, or None (logged, with the reason) where it cannot be built."""
     try:
         return NativeCycle(sim, stack)
     except NativeUnavailable as exc:
-        global _WARNED
-        if not _WARNED:
-            _LOG.warning("%s: the control cycle runs in Python", exc)
-            _WARNED = True
+        _LOG.warning("%s: the control cycle runs in Python", exc)
         return None
-
-
-_WARNED = False
