@@ -1,4 +1,4 @@
-"""`sctc bench`: the numbers the issues set targets for, measured in one process.
+"""`sctc bench`: sctc's speed and accuracy figures and their targets, measured in one process.
 
 * ``skills.<name>``: ``parse_ms`` (read, parse, resolve imports, lower and lint, cold:
   nothing cached), ``lines``, and from the runtime ``compile_ms``, ``load_ms``,
@@ -137,7 +137,7 @@ def run_bench(
     return result
 
 
-# the issue's real-time targets for each scene, liquid included (issue 4)
+# real-time targets for each scene, liquid included
 SCENE_TARGETS = {"kitchen": 5.0, "drawer": 10.0, "door": 10.0}
 
 
@@ -176,6 +176,11 @@ def format_table(result: dict) -> str:
                 f"baseline p50 {e['baseline_step_us']['p50']:6.1f} us  "
                 f"violation {e['max_violation']:.1e} (baseline {e['baseline_max_violation']:.1e})"
             )
+            if e.get("approach_cycles"):
+                s += (
+                    f"  approaching new hard rows {e['approach_cycles']} cycles "
+                    f"(violation {e['approach_max_violation']:.1e}, decreasing)"
+                )
         if "error" in e:
             s += f"  error: {e['error']}"
         lines.append(s)

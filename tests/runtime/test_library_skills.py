@@ -1,4 +1,4 @@
-"""The bundled .sct skills (through the lead's front end) compile, have correct Jacobians
+"""The bundled .sct skills (through the front end) compile, have correct Jacobians
 and run a generated trace without NaN or hard violations."""
 
 from __future__ import annotations
@@ -6,17 +6,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from sctc import frontend  # noqa: E402
 from sctc.paths import skills_dir
-
-frontend = pytest.importorskip("sctc.frontend")
 
 SKILLS = sorted(p.name for p in skills_dir().glob("*.sct"))
 
 
 def _load(name):
     r = frontend.check_file(skills_dir() / name)
-    if r.skill is None:
-        pytest.skip(f"{name} does not compile in the front end yet")
+    assert r.skill is not None, f"{name} does not compile: {r.diagnostics}"
     return r.skill
 
 

@@ -106,7 +106,7 @@ def test_thermos_lifted_and_tilted_without_slipping(grasp_run):
     assert grasp_run["held_time"] >= 10.0
     assert grasp_run["lift"] > 0.08  # lifted (10 cm commanded)
     assert grasp_run["tilt"] > 35.0  # tilted (45 deg commanded)
-    assert grasp_run["slip"].max() <= 5e-3  # the requirement
+    assert grasp_run["slip"].max() <= 5e-3  # 5 mm of slip at most while held
     assert not np.any(grasp_run["warnings"])
     assert not grasp_run["tripped"]
 
