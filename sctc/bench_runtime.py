@@ -1,4 +1,4 @@
-"""Runtime benchmarks for ``sctc bench --json`` (the lead wires these in).
+"""Runtime benchmarks for ``sctc bench --json`` (its ``skills.<name>`` entries).
 
 :func:`bench_skill` measures, for one IR skill: compile time, artifact load time, the
 runtime step (FSM, mapping, projection) and the numpy baseline (the paper's sequential
@@ -147,6 +147,9 @@ def bench_skill(
     """Benchmark one skill. Returns ``compile_ms``, ``load_ms``, ``step_us {p50, p99}``,
     ``baseline_step_us {p50, p99}``, ``speedup`` (baseline p50 / step p50),
     ``max_violation``, ``baseline_max_violation`` ([m or rad]), ``steps``,
+    ``fallbacks`` (cycles per ``StepResult.fallback``), ``approach_cycles`` and
+    ``approach_max_violation`` (cycles in which a phase entered off its hard rows moved the
+    target onto them at the step bound; ``max_violation`` is over all the other cycles),
     ``step_us_by_phase`` (``{phase: {p50, p99, steps}}``), ``max_violation_unlimited``
     (cycles the step bound did not cut) and ``step_limited_cycles``,
     ``phases_visited`` and ``baseline_unsupported`` (constraints the baseline skipped)."""
@@ -178,6 +181,7 @@ def bench_skill(
     )
     ts, worst, phases, by_phase = [], 0.0, [], {}
     worst_free, n_limited = 0.0, 0
+    worst_approach, fallbacks = 0.0, {}
     gc.collect()
     clock = time.perf_counter
     for u in trace:
@@ -186,7 +190,11 @@ def bench_skill(
         dt = clock() - t0
         ts.append(dt)
         by_phase.setdefault(r.phase, []).append(dt)
-        if r.violation > worst:
+        if r.fallback is not None:
+            fallbacks[r.fallback] = fallbacks.get(r.fallback, 0) + 1
+        if r.fallback == "approach":  # a phase entered off its hard rows: reaching them
+            worst_approach = max(worst_approach, r.violation)
+        elif r.violation > worst:
             worst = r.violation
         if r.limited:
             n_limited += 1
@@ -219,6 +227,9 @@ def bench_skill(
         "baseline_step_us": _pct(bts),
         "speedup": float(np.percentile(bts, 50) / np.percentile(ts, 50)),
         "max_violation": float(worst),
+        "approach_cycles": fallbacks.get("approach", 0),
+        "approach_max_violation": float(worst_approach),
+        "fallbacks": fallbacks,
         "max_violation_unlimited": float(worst_free),
         "step_limited_cycles": n_limited,
         "baseline_max_violation": float(bworst),

@@ -43,6 +43,9 @@ def test_bench_quick_frontend_and_skills():
             "baseline_step_us",
             "max_violation",
             "baseline_max_violation",
+            "fallbacks",
+            "approach_cycles",
+            "approach_max_violation",
         ):
             assert key in e, (name, key)
         assert set(e["step_us"]) == {"p50", "p99"}
@@ -79,7 +82,7 @@ def test_bench_quick_controller_and_scenes():
         assert e["realtime_factor"] > 0 and e["reference_step_us"] > 0
         w = e["window_realtime_factor"]
         assert 0 < w["min"] <= w["median"] <= w["max"]
-        assert e["cycle"] == "compiled"  # .ci/run installs g++
+        assert e["cycle"] == "compiled"  # bash .ci/test installs g++
     for e in runs[:3]:  # the Python cycle's figure, for comparison
         assert e["python_cycle_realtime_factor"] > 0
     for e in runs[:2]:  # the drawer and the door run on one thread: CPU time ~ wall time

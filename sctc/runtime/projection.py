@@ -23,6 +23,7 @@ in turn is enforced by a minimum-norm Gauss-Newton correction, ignoring the othe
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, NamedTuple
 
@@ -49,6 +50,9 @@ class ProjectionConfig:
     relax_weight: float = 1e4
     step_tol: float = 1e-10  # [m, rad] SQP step below which soft compromises are converged
     model_tol: float = 1e-7  # [m, rad] linearisation error accepted for soft compromises
+    extra_sqp_iter: int = 32  # first fallback: more SQP iterations for a result off the hard rows
+    extra_budget_s: float = 0.002  # [s] wall-time budget of those extra iterations
+    restore_iter: int = 32  # second fallback: hard-rows-only restoration iterations
 
 
 class ProjectionResult(NamedTuple):
@@ -149,10 +153,11 @@ class Projector:
         d *= self._trust / big
         return True
 
-    def _update_trust(self) -> None:
-        """Shrink the trust radius when the linear model predicted the rows poorly."""
+    def _update_trust(self, vh_before: float) -> None:
+        """Shrink the trust radius when the linear model predicted the rows poorly, or when
+        the step took the iterate further off the hard rows than it was (``vh_before``)."""
         big = float(np.abs(self.delta).max())
-        if self.me[0] > 0.25 * big:
+        if self.me[0] > 0.25 * big or (vh_before > self.cfg.tol and self.vh[0] > vh_before):
             self._trust = 0.5 * big
 
     def _solve(self) -> np.ndarray | None:
@@ -171,21 +176,29 @@ class Projector:
         return x
 
     def _sqp(self) -> ProjectionResult:
-        cfg = self.cfg
         self.H_k[:] = self.H_im
         self._trust = np.inf
-        it = 0
+        return self._sqp_loop(0, self.cfg.max_sqp_iter, None)
+
+    def _sqp_loop(self, it: int, cap: int, deadline: float | None) -> ProjectionResult:
+        """SQP iterations from ``H_k`` (whose rows are in the QP buffers) until converged or
+        ``cap`` QPs in all (``it`` done already), or past ``deadline`` (perf_counter [s])."""
+        cfg = self.cfg
         tol, vh, va, delta, Hk, Hn = cfg.tol, self.vh, self.va, self.delta, self.H_k, self.H_next
-        while it < cfg.max_sqp_iter:
+        first = it
+        while it < cap:
+            if deadline is not None and it > first and time.perf_counter() > deadline:
+                break
             x = self._solve()
             it += 1
             if x is None:
                 if it == 1:
                     return self._relaxed_sqp()
                 break
+            before = float(vh[0])
             damped = self._take(x)
             self._iter()
-            self._update_trust()
+            self._update_trust(before)
             Hk[:] = Hn
             if vh[0] <= tol and (
                 va[0] <= tol
@@ -196,15 +209,23 @@ class Projector:
         status = "max_iter" if self.vh[0] > cfg.tol else "solved"
         return ProjectionResult(self.H_k, it, float(self.vh[0]), (), status)
 
-    def correct_hard(self, Hc: np.ndarray) -> ProjectionResult | None:
+    def resume(self, done: int, deadline: float) -> ProjectionResult:
+        """More SQP iterations after :meth:`project` ended off the hard rows (``done`` QPs
+        so far): up to ``extra_sqp_iter`` more, stopping past ``deadline`` (perf_counter)."""
+        return self._sqp_loop(done, done + self.cfg.extra_sqp_iter, deadline)
+
+    def correct_hard(self, Hc: np.ndarray, max_iter: int | None = None) -> ProjectionResult | None:
         """Nearest pose to ``Hc`` (16-vector) that satisfies the hard rows, soft rows ignored.
 
-        Used after the step bound clipped a projection: the clipped pose is pulled back onto
-        the hard constraints by a small correction. Returns None if that fails.
+        Used after the step bound clipped a projection (the clipped pose is pulled back onto
+        the hard constraints by a small correction) and as the feasibility restoration of a
+        result off the hard rows. At most ``max_iter`` QPs (default ``max_sqp_iter``).
+        Returns None if that fails.
         """
         if self.cfg.mode != "qp" or not self.m or not self.hard.any():
             return None
         cfg = self.cfg
+        cap = cfg.max_sqp_iter if max_iter is None else max_iter
         soft = ~self.hard
         self.H_im[:] = Hc
         self.H_k[:] = Hc
@@ -212,29 +233,36 @@ class Projector:
         self.delta[:] = 0.0
         self._iter()
         it = 0
-        while it < cfg.max_sqp_iter:
+        while True:
             if self.vh[0] <= cfg.tol:
                 return ProjectionResult(self.H_k, it, float(self.vh[0]), (), "bounded")
+            if it >= cap:
+                return None
             self.l[soft] = -BIG
             self.u[soft] = BIG
             x = self._solve()
             it += 1
             if x is None:
                 return None
+            before = float(self.vh[0])
             self._take(x)
             self._iter()
-            self._update_trust()
+            self._update_trust(before)
             self.H_k[:] = self.H_next
-        return None
 
-    def violation_at(self, H: np.ndarray) -> float:
-        """Worst hard-row violation at the 16-vector pose ``H`` (overwrites the QP buffers)."""
+    def violation_at(self, H: np.ndarray, skip: tuple[str, ...] = ()) -> float:
+        """Worst hard-row violation at the 16-vector pose ``H`` [m or rad], leaving out the
+        constraints named in ``skip`` (relaxed ones). Overwrites the QP buffers."""
         if not self.m:
             return 0.0
         self.H_k[:] = H
         self.delta[:] = 0.0
         self._iter()
-        return float(self.vh[0])
+        if not skip:
+            return float(self.vh[0])
+        names = self.phase.constraints
+        keep = self.hard & np.array([names[r.index] not in skip for r in self.phase.rows])
+        return self._viol(keep)
 
     # ------------------------------------------------------------------ relaxation
     def _solve_relaxed(self, rows: tuple[int, ...]) -> np.ndarray | None:
@@ -284,7 +312,7 @@ class Projector:
         while True:
             self._take(x)
             self._iter()
-            self._update_trust()
+            self._update_trust(0.0)  # relaxed rows may legitimately grow
             np.copyto(self.H_k, self.H_next)
             viol = self._viol(keep)
             if it >= self.cfg.max_sqp_iter or np.abs(self.delta).max() <= self.cfg.step_tol:

@@ -11,6 +11,7 @@ any failure holds the previous target and logs an event.
 from __future__ import annotations
 
 import collections
+import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, NamedTuple
@@ -19,7 +20,7 @@ import numpy as np
 
 from sctc.codegen.layout import ParamLayout
 from sctc.runtime import se3
-from sctc.runtime.projection import ProjectionConfig, Projector
+from sctc.runtime.projection import ProjectionConfig, ProjectionResult, Projector
 
 if TYPE_CHECKING:
     from sctc.codegen.compile import CompiledSkill
@@ -52,8 +53,9 @@ class MeasuredState(NamedTuple):
 
 class Event(NamedTuple):
     """One log entry. ``kind``: phase_entered, constraint_relaxed, input_rejected,
-    livelock, step_limited, world_limited, world_rejected, hold (numerical failure or
-    internal error)."""
+    livelock, step_limited, world_limited, world_rejected, hard_fallback (the projection's
+    result was off the hard rows; the detail names the fallback used), hold (numerical failure
+    or internal error)."""
 
     cycle: int
     time: float  # [s] since bind
@@ -74,6 +76,11 @@ class StepResult(NamedTuple):
     terminal: str | None  # "success"/"abort" once a terminal phase is reached
     controller: dict  # the phase's controller parameters (sctc.ir.ControllerParams fields)
     limited: bool = False  # the step bound cut this cycle's move
+    # what the runtime did when the projection's result was off the hard rows: None (it was
+    # not), "iterations" (more SQP iterations), "restoration" (hard-rows-only correction of
+    # the result), "last_feasible" (the previous target kept), "approach" (a phase entered
+    # off its hard rows: a step-bounded move that reduces their violation)
+    fallback: str | None = None
 
 
 @dataclass(frozen=True)
@@ -95,6 +102,7 @@ class RuntimeConfig:
     max_step_rad: float = 0.05
     max_transitions: int = 8
     log_size: int = 10000
+    hard_tol: float = 1e-6  # [m or rad] hard-row violation a target may have
     projection: ProjectionConfig = ProjectionConfig()
 
 
@@ -170,6 +178,7 @@ class BoundSkill:
         self._world_limited = False
         self._relaxed: tuple[str, ...] = ()
         self._violation = 0.0
+        self._fallback: str | None = None
         self._events: list[Event] = []
         self.phase_index = -1
         self._enter(skill.initial, "initial")
@@ -229,7 +238,9 @@ class BoundSkill:
         self.t_phase += self.cfg.dt
         return self._result("hold", 0, 1.0)
 
-    def _result(self, status: str, iterations: int, progress: float) -> StepResult:
+    def _result(
+        self, status: str, iterations: int, progress: float, fallback: str | None = None
+    ) -> StepResult:
         ev = tuple(self._events)
         if ev:
             self.log.extend(ev)
@@ -247,6 +258,7 @@ class BoundSkill:
             ph.terminal,
             ph.controller,
             self._limited,
+            fallback,
         )
 
     # ------------------------------------------------------------------ inputs
@@ -347,6 +359,57 @@ class BoundSkill:
             self._enter(self.skill.phase_index(target), f"from {ph.name}")
             self.P[self._i_edge] = 0.0  # a trigger press fires at most one transition
 
+    # ------------------------------------------------------------------ hard rows
+    def _recover(self, pj: Projector, res: ProjectionResult) -> tuple[ProjectionResult, str]:
+        """The projection ended off the hard rows (iteration cap, a QP status other than
+        solved, or a wrong answer): more SQP iterations within the time budget, then a
+        hard-rows-only restoration from the result, else the previous target."""
+        tol, pc = self.cfg.hard_tol, self.cfg.projection
+        start = res.H.copy()
+        if res.status in ("solved", "max_iter") and not res.relaxed:
+            more = pj.resume(res.iterations, time.perf_counter() + pc.extra_budget_s)
+            if more.violation <= tol and not more.relaxed:
+                return more, "iterations"
+            start = more.H.copy()
+        fixed = pj.correct_hard(start, pc.restore_iter)
+        if fixed is not None and fixed.violation <= tol:
+            its = res.iterations + fixed.iterations
+            return fixed._replace(status=res.status, iterations=its), "restoration"
+        return res, "last_feasible"
+
+    def _bound_step(
+        self, pj: Projector, res: ProjectionResult
+    ) -> tuple[np.ndarray, float, bool, int | None]:
+        """Apply the step bound to the projection ``res``: (pose, hard violation, limited,
+        QPs of the correction or None). A cut move is clipped with a margin and pulled back
+        onto the hard rows; a smaller margin is tried if the correction leaves the bound."""
+        H, Hp = res.H, self.H_prev
+        dp = H[12:15] - Hp[12:15]
+        lin2 = float(dp @ dp)
+        # trace(R_prev^T R) (entries 3 and 7 are the zero bottom row)
+        c = 0.5 * (float(H[:11] @ Hp[:11]) - 1.0)
+        if lin2 <= self._max_lin2 and c >= self._min_cos:
+            return H.copy(), res.violation, False, None
+        if not self._limited:
+            self._event("step_limited", f"requested {lin2**0.5:.4g} m")
+        A = Hp.reshape(4, 4, order="F").copy()
+        B = H.reshape(4, 4, order="F").copy()  # H views the projector's buffers
+        mlin, mang = self.cfg.max_step_m, self.cfg.max_step_rad
+        its = 0
+        for margin in (STEP_MARGIN, STEP_MARGIN / 4):
+            # clip with a margin, then pull the clipped pose back onto the hard rows
+            Hc, _ = se3.limit_step(A, B, margin * mlin, margin * mang)
+            fixed = pj.correct_hard(Hc.ravel(order="F"))
+            if fixed is None:
+                continue
+            its += fixed.iterations
+            Hf, cut = se3.limit_step(A, fixed.H.reshape(4, 4, order="F"), mlin, mang)
+            if not cut:
+                return Hf.ravel(order="F"), fixed.violation, True, its
+        Hf, _ = se3.limit_step(A, B, mlin, mang)
+        H_cut = Hf.ravel(order="F")
+        return H_cut, pj.violation_at(H_cut, res.relaxed), True, None
+
     # ------------------------------------------------------------------ step
     def step(self, user_input, measured_state: MeasuredState | None = None) -> StepResult:
         """One control cycle. Never raises; see :class:`StepResult`."""
@@ -361,47 +424,46 @@ class BoundSkill:
             self._estimate_phase()
             self.P[self._i_t] = self.t_phase
             progress = self._auto()
-            res = self.projectors[self.phase_index].project()
-            H = res.H
-            if not np.isfinite(H @ H):
+            pj = self.projectors[self.phase_index]
+            res = pj.project()
+            if not np.isfinite(res.H @ res.H):
                 return self._hold("hold", f"non-finite projection ({res.status})")
             if res.relaxed != self._relaxed:
                 if res.relaxed:
                     self._event("constraint_relaxed", ", ".join(res.relaxed))
                 self._relaxed = res.relaxed
-            Hp = self.H_prev
-            dp = H[12:15] - Hp[12:15]
-            lin2 = float(dp @ dp)
-            # trace(R_prev^T R) (entries 3 and 7 are the zero bottom row)
-            c = 0.5 * (float(H[:11] @ Hp[:11]) - 1.0)
-            if lin2 > self._max_lin2 or c < self._min_cos:
-                if not self._limited:
-                    self._event("step_limited", f"requested {lin2**0.5:.4g} m")
-                self._limited = True
-                pj = self.projectors[self.phase_index]
-                A = Hp.reshape(4, 4, order="F").copy()
-                B = H.reshape(4, 4, order="F").copy()  # H views the projector's buffers
-                mlin, mang = self.cfg.max_step_m, self.cfg.max_step_rad
-                # clip with a margin, then pull the clipped pose back onto the hard rows
-                Hc, _ = se3.limit_step(A, B, STEP_MARGIN * mlin, STEP_MARGIN * mang)
-                fixed = pj.correct_hard(Hc.ravel(order="F"))
-                if fixed is not None:
-                    Hf, cut = se3.limit_step(A, fixed.H.reshape(4, 4, order="F"), mlin, mang)
-                    res = res._replace(
-                        status="bounded", iterations=res.iterations + fixed.iterations
-                    )
-                else:
-                    Hf, cut = se3.limit_step(A, B, mlin, mang)
-                Hp[:] = Hf.ravel(order="F")
-                self._violation = (
-                    fixed.violation if fixed is not None and not cut else pj.violation_at(Hp)
-                )
+            fallback = None
+            # the paper's sequential Algorithm 2 is kept as it is, for comparison
+            tol = np.inf if res.status == "sequential" else self.cfg.hard_tol
+            if res.violation > tol and res.status != "failed":
+                res, fallback = self._recover(pj, res)
+            if fallback == "last_feasible":
+                H_new, v_new, limited = None, 0.0, False
             else:
-                self._limited = False
-                Hp[:] = H
-                self._violation = res.violation
+                H_new, v_new, limited, its = self._bound_step(pj, res)
+                if its is not None:
+                    res = res._replace(status="bounded", iterations=res.iterations + its)
+            if H_new is None or v_new > tol:
+                # the candidate is off the hard rows: keep the previous target if it holds
+                # them; else (a phase entered off its constraints) accept only progress
+                v_old = pj.violation_at(self.H_prev, res.relaxed)
+                if H_new is not None and v_old > tol and v_new < v_old:
+                    fallback = "approach"
+                else:
+                    fallback = "last_feasible"
+                    H_new, v_new = None, v_old
+            if H_new is not None:
+                self.H_prev[:] = H_new
+            self._violation = v_new
+            self._limited = limited
+            if fallback != self._fallback and fallback is not None:
+                self._event(
+                    "hard_fallback",
+                    f"{fallback}: projection ended {res.status} with hard violation {v_new:.2g}",
+                )
+            self._fallback = fallback
             self.t_phase += self.cfg.dt
-            return self._result(res.status, res.iterations, progress)
+            return self._result(res.status, res.iterations, progress, fallback)
         except Exception as e:  # noqa: BLE001 - step must never raise
             try:
                 return self._hold("hold", f"internal error: {type(e).__name__}: {e}")

@@ -191,8 +191,8 @@ def test_step_limited_moves_keep_hard_constraints():
     for _ in range(1000):
         r = b.step((0.0, 0.0, 0.0))
         statuses.add(r.status)
-        assert r.violation <= 1e-7
-        assert np.linalg.norm(r.target_pose[:3, 3]) == pytest.approx(0.5, abs=1e-7)
+        assert r.violation <= 1e-6  # RuntimeConfig.hard_tol
+        assert np.linalg.norm(r.target_pose[:3, 3]) == pytest.approx(0.5, abs=1e-6)
         assert np.linalg.norm(r.target_pose[:3, 3] - prev[:3, 3]) <= 0.003 + 1e-12
         prev = r.target_pose
     assert "bounded" in statuses
