@@ -2,10 +2,8 @@
 advance as expected, and the log, events and metrics are written with the documented keys."""
 
 import json
-import os
 
 import numpy as np
-import pytest
 from scripted_users import ScriptedUser
 
 from sctc.episode import TASKS, Command, run_episode
@@ -117,9 +115,7 @@ def test_pour_water_pours_into_the_mug(tmp_path):
     assert log["liquid_in_target"][-1] >= 0.8
 
 
-def test_video_frames_when_a_gl_backend_exists(tmp_path):
-    if os.environ.get("MUJOCO_GL") not in ("egl", "osmesa"):
-        pytest.skip("set MUJOCO_GL=egl to test offscreen rendering")
+def test_video_frames_offscreen(tmp_path):  # MUJOCO_GL=egl (tests/conftest.py)
     r = run_episode("open_drawer", ScriptedUser(), out_dir=tmp_path, max_time_s=0.5, video=True)
     assert r.video_path is not None and r.video_path.exists()
     assert len(list((tmp_path / "frames").glob("*.png"))) >= 4

@@ -1,20 +1,21 @@
 """The tablet page in a real browser: Debian's Chromium driven by Playwright.
 
-`.ci/run` installs Chromium; Playwright is a dev extra. The page loads, pour water is
+`bash .ci/test` installs Chromium; Playwright is a dev extra. The page loads, pour water is
 chosen, the phase changes while a simulated user works, the keyboard's head switch moves the
 input between devices, and the task list follows the world file.
 """
 
 import os
 import shutil
+import time
 from pathlib import Path
 
+import playwright.sync_api as playwright  # noqa: E402  (a dev extra)
 import pytest
 
 from sctc.objects.world import resolve_world_path
 from sctc.tablet import start_tablet
 
-playwright = pytest.importorskip("playwright.sync_api", reason="pip install -e '.[dev]'")
 CHROMIUM = os.environ.get("SCTC_CHROMIUM", shutil.which("chromium") or "/usr/bin/chromium")
 ARGS = [
     "--headless=new",
@@ -27,12 +28,15 @@ ARGS = [
     "--disable-sync",
 ]
 DOCS = Path(__file__).resolve().parents[2] / "docs"
+# generous bounds on waits for what the page shows: a loaded machine is slow, not wrong
+WAIT_S = 90.0
+WAIT_MS = int(WAIT_S * 1000)
 
 
 @pytest.fixture(scope="module")
 def browser():
     if not Path(CHROMIUM).exists():
-        pytest.fail(f"no Chromium at {CHROMIUM}: apt-get install chromium (.ci/run does)")
+        pytest.fail(f"no Chromium at {CHROMIUM}: apt-get install chromium (bash .ci/test does)")
     with playwright.sync_playwright() as p:
         b = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
         yield b
@@ -53,73 +57,74 @@ def test_choose_pour_water_and_watch_the_phases(browser, kitchen, tmp_path):
     page = browser.new_page(viewport={"width": 1400, "height": 900})
     page.goto(h.url)
     pour = page.locator("#tasks li[data-skill=pour_water]")
-    pour.wait_for(timeout=20_000)
+    pour.wait_for(timeout=WAIT_MS)
     assert "after grasping thermos" in pour.inner_text()
-    page.locator("#role[data-role=controller]").wait_for(timeout=10_000)
+    page.locator("#role[data-role=controller]").wait_for(timeout=WAIT_MS)
     pour.click()
-    page.locator("#status[data-status=running]").wait_for(timeout=60_000)
+    page.locator("#status[data-status=running]").wait_for(timeout=WAIT_MS)
     assert page.locator("#fsm svg").count() == 1
-    page.locator("#fsm .current[data-phase=lift]").wait_for(timeout=30_000)
+    page.locator("#fsm .current[data-phase=lift]").wait_for(timeout=WAIT_MS)
     assert "automatic" in page.locator("#mapping").inner_text()
     # the simulated user carries the thermos: the phase changes, the mapping follows
     page.locator("#phase", has_text="carry").or_(page.locator("#phase", has_text="tilt")).wait_for(
-        timeout=60_000)  # fmt: skip
+        timeout=WAIT_MS)  # fmt: skip
     page.wait_for_function("document.querySelector('#mapping').innerText.includes('thermos')",
-                           timeout=10_000)  # fmt: skip
+                           timeout=WAIT_MS)  # fmt: skip
     page.locator("#fsm .current[data-phase=tilt]").or_(
-        page.locator("#fsm .current[data-phase=pour]")).wait_for(timeout=60_000)  # fmt: skip
+        page.locator("#fsm .current[data-phase=pour]")).wait_for(timeout=WAIT_MS)  # fmt: skip
     assert page.locator("#objects tr[data-object=mug]").count() == 1
     assert "in hand" in page.locator("#objects tr[data-object=thermos]").inner_text()
-    page.locator("#tasks li[data-skill=pour_water][data-ready=true]").wait_for(timeout=10_000)
+    page.locator("#tasks li[data-skill=pour_water][data-ready=true]").wait_for(timeout=WAIT_MS)
     bars = "[...document.querySelectorAll('#signals .bar i')]"
-    page.wait_for_function(f"{bars}.some(e => parseFloat(e.style.width) > 0)", timeout=30_000)
+    page.wait_for_function(f"{bars}.some(e => parseFloat(e.style.width) > 0)", timeout=WAIT_MS)
     shot = tmp_path / "tablet.png"
     page.screenshot(path=str(shot))
     assert shot.stat().st_size > 10_000
     if os.environ.get("SCTC_UPDATE_DOCS"):  # SCTC_UPDATE_DOCS=1 pytest ... refreshes docs/
         shutil.copy(shot, DOCS / "tablet.png")
-    page.locator("#fsm .current[data-phase=pour]").wait_for(timeout=60_000)
+    page.locator("#fsm .current[data-phase=pour]").wait_for(timeout=WAIT_MS)
 
 
 def test_head_switch_from_the_keyboard(browser, kitchen):
     h, _ = kitchen
     page = browser.new_page()
     page.goto(h.url)
-    page.locator("#role[data-role=controller]").wait_for(timeout=20_000)
+    page.locator("#role[data-role=controller]").wait_for(timeout=WAIT_MS)
     arm = page.locator("#devices button[data-device=arm][aria-checked=true]")
-    arm.wait_for(timeout=10_000)
+    arm.wait_for(timeout=WAIT_MS)
     page.keyboard.press("h")
     page.locator("#devices button[data-device=wheelchair][aria-checked=true]").wait_for(
-        timeout=10_000)  # fmt: skip
+        timeout=WAIT_MS)  # fmt: skip
     x0 = h.tablet.robot.sim.state().H_chair[0, 3]
-    page.keyboard.down("s")  # drive back
-    page.wait_for_timeout(1500)
+    page.keyboard.down("s")  # drive back, until the chair has moved 5 cm (however slowly)
+    deadline = time.monotonic() + WAIT_S
+    while h.tablet.robot.sim.state().H_chair[0, 3] > x0 - 0.05 and time.monotonic() < deadline:
+        page.wait_for_timeout(50)
     page.keyboard.up("s")
     assert h.tablet.robot.sim.state().H_chair[0, 3] < x0 - 0.05
     page.keyboard.press("h")
     page.locator("#devices button[data-device=tablet][aria-checked=true]").wait_for(
-        timeout=10_000)  # fmt: skip
+        timeout=WAIT_MS)  # fmt: skip
     sel0 = page.locator("#tasks li.selected").get_attribute("data-index")
-    page.keyboard.down("s")
-    page.wait_for_timeout(300)
-    page.keyboard.up("s")
+    page.keyboard.down("s")  # held until the selection moves
     page.wait_for_function(
         f"document.querySelector('#tasks li.selected').dataset.index !== '{sel0}'",
-        timeout=10_000)  # fmt: skip
+        timeout=WAIT_MS)  # fmt: skip
+    page.keyboard.up("s")
     page.locator("#devices button[data-device=arm]").click()  # the page itself switches too
-    arm.wait_for(timeout=10_000)
+    arm.wait_for(timeout=WAIT_MS)
 
 
 def test_the_task_list_changes_with_the_world(browser, kitchen):
     h, world = kitchen
     page = browser.new_page()
     page.goto(h.url)
-    page.locator("#tasks li[data-skill=pour_water]").wait_for(timeout=20_000)
+    page.locator("#tasks li[data-skill=pour_water]").wait_for(timeout=WAIT_MS)
     text = world.read_text()
     world.write_text("\n".join(ln for ln in text.splitlines() if "mug" not in ln) + "\n")
     os.utime(world, (2e9, 2e9))
-    page.locator("#tasks li[data-skill=pour_water]").wait_for(state="detached", timeout=20_000)
+    page.locator("#tasks li[data-skill=pour_water]").wait_for(state="detached", timeout=WAIT_MS)
     assert page.locator("#tasks li[data-skill=grasp_object]").count() == 1  # the thermos only
     world.write_text(text)
     os.utime(world, (2.1e9, 2.1e9))
-    page.locator("#tasks li[data-skill=pour_water]").wait_for(timeout=20_000)
+    page.locator("#tasks li[data-skill=pour_water]").wait_for(timeout=WAIT_MS)

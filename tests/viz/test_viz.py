@@ -52,7 +52,7 @@ def test_every_phase_and_transition_is_drawn(path):
 
 
 def test_graphviz_accepts_dot_and_svg_is_xml():
-    assert shutil.which("dot"), ".ci/run installs Graphviz so that this path is tested"
+    assert shutil.which("dot"), "bash .ci/test installs Graphviz so that this path is tested"
     g, _ = graph(skills_dir() / "open_door.sct")
     svg = subprocess.run(
         ["dot", "-Tsvg"], input=to_dot(g), capture_output=True, text=True, check=True
