@@ -88,7 +88,9 @@ class ControlLoop(threading.Thread):
                 now = time.perf_counter()
                 self._rt.append((now, self.cycles))
                 if now >= next_pub:
-                    next_pub = max(next_pub + self.publish_period, now)
+                    next_pub += self.publish_period
+                    if next_pub <= now:  # behind after a stall: a whole period from now
+                        next_pub = now + self.publish_period
                     self._publish()
                 if self.speed > 0:
                     ahead = seg_cycles * robot.dt / self.speed - (now - seg_wall)

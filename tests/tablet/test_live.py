@@ -22,7 +22,30 @@ def ws_url(h) -> str:
     return h.url.replace("http://", "ws://") + "live"
 
 
-def recv_until(ws, kind: str, timeout: float = 5.0) -> dict:
+# Generous bounds on waits for events, never on durations: a loaded machine is slow, not wrong.
+WAIT_S = 60.0
+
+
+def wait_for(cond, timeout: float = WAIT_S) -> bool:
+    """Poll ``cond()`` until true or ``timeout`` [s] of wall time has passed."""
+    end = time.monotonic() + timeout
+    while not cond():
+        if time.monotonic() > end:
+            return False
+        time.sleep(0.02)
+    return True
+
+
+def take_control(tablet, ws, me) -> None:
+    def asked() -> bool:
+        ws.send(json.dumps({"type": "control"}))
+        time.sleep(0.05)
+        return tablet.tablet.controller == me
+
+    assert wait_for(asked)
+
+
+def recv_until(ws, kind: str, timeout: float = WAIT_S) -> dict:
     end = time.monotonic() + timeout
     while time.monotonic() < end:
         msg = json.loads(ws.recv(timeout=end - time.monotonic()))
@@ -35,11 +58,7 @@ def test_hostile_messages_are_refused_and_the_loop_goes_on(tablet):
     with connect(ws_url(tablet)) as a, connect(ws_url(tablet)) as b:
         me = recv_until(a, "hello")["id"]
         assert recv_until(a, "tasks")["tasks"]
-        deadline = time.monotonic() + 5
-        while tablet.tablet.controller != me and time.monotonic() < deadline:
-            a.send(json.dumps({"type": "control"}))
-            time.sleep(0.05)
-        assert tablet.tablet.controller == me
+        take_control(tablet, a, me)
         b.send(json.dumps({"type": "input", "channels": [1, 0, 0], "trigger": False}))
         assert "watches" in recv_until(b, "error")["reason"]
         bad = [b"\x00\xff binary", "{", "[]", '{"type": "input", "channels": [NaN, 0, 0]}',
@@ -52,26 +71,31 @@ def test_hostile_messages_are_refused_and_the_loop_goes_on(tablet):
         for _ in range(600):  # a flood: rate limited, answered once a second at most
             a.send('{"type": "switch"}')
         assert "too many" in recv_until(a, "error")["reason"]
-        time.sleep(0.3)
-        assert tablet.tablet.rejected >= rejected0 + 6
-        assert tablet.loop.cycles > cycles0 + 100 and tablet.loop.error is None
+        assert wait_for(lambda: tablet.tablet.rejected >= rejected0 + 6)
+        # the loop goes on: 100 more cycles (100 ms simulated), however slow the machine
+        assert wait_for(lambda: tablet.loop.cycles > cycles0 + 100)
+        assert tablet.loop.error is None
         with connect(ws_url(tablet)) as c:  # an oversized frame closes only that tab
             recv_until(c, "hello")
             c.send("x" * 100_000)
             with pytest.raises(ConnectionClosed):
                 for _ in range(100):
-                    c.recv(timeout=2)
+                    c.recv(timeout=WAIT_S)
         assert tablet.loop.error is None and tablet.thread.is_alive()
 
 
-def test_state_arrives_at_the_publish_rate(tablet):
+def test_state_arrives_at_most_at_the_publish_rate_and_moves_on(tablet):
+    """Snapshots come at most at 20 Hz of the loop's clock (the page is never flooded)
+    and each is new (simulated time advances between them); how many arrive per wall second
+    depends on the machine, and is `sctc bench --only tablet`'s business."""
     with connect(ws_url(tablet)) as w:
-        recv_until(w, "state")
-        n, t0 = 0, time.monotonic()
-        while time.monotonic() - t0 < 2.0:
-            if json.loads(w.recv(timeout=2))["type"] == "state":
-                n += 1
-        assert n / 2.0 >= 10.0  # >= 10 Hz (20 Hz nominal)
+        states = [recv_until(w, "state") for _ in range(12)]
+    walls = [s["wall"] for s in states]
+    # on a fixed 20 Hz grid, each snapshot at the end of the first control chunk past its slot
+    assert walls[-1] - walls[0] >= (len(walls) - 1) * 0.05 - 0.02
+    assert all(b - a >= 0.02 for a, b in zip(walls, walls[1:]))
+    times = [s["t"] for s in states if "t" in s]  # simulated [s], once a robot is loaded
+    assert len(times) == len(states) and all(b > a for a, b in zip(times, times[1:]))
 
 
 def test_other_sites_cannot_open_the_live_channel(tablet):
@@ -83,12 +107,7 @@ def test_other_sites_cannot_open_the_live_channel(tablet):
 def test_a_leaving_controller_leaves_the_robot_holding(tablet):
     with connect(ws_url(tablet)) as a:
         me = recv_until(a, "hello")["id"]
-        deadline = time.monotonic() + 5
-        while tablet.tablet.controller != me and time.monotonic() < deadline:
-            a.send(json.dumps({"type": "control"}))
-            time.sleep(0.05)
+        take_control(tablet, a, me)
         a.send(json.dumps({"type": "resume"}))
-        time.sleep(0.2)
-        assert not tablet.tablet.hold
-    time.sleep(0.5)
-    assert tablet.tablet.hold and tablet.tablet.controller is None
+        assert wait_for(lambda: not tablet.tablet.hold)
+    assert wait_for(lambda: tablet.tablet.hold and tablet.tablet.controller is None)
