@@ -12,6 +12,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass
 
 from sctc.ir import Span
+from sctc.paths import diagnostics_doc_uri
 
 ERROR = "error"
 WARNING = "warning"
@@ -136,7 +137,7 @@ def render_sarif(diags: Sequence[Diagnostic], tool_version: str = "") -> str:
                     "driver": {
                         "name": "sctc",
                         "version": tool_version,
-                        "informationUri": "https://pypi.org/project/sctc/",
+                        "informationUri": diagnostics_doc_uri(),
                         "rules": list(rules.values()),
                     }
                 },

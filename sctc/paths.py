@@ -1,7 +1,7 @@
-"""Where sctc's bundled data lives: the grammar, the skill library and the models.
+"""Where sctc's bundled data lives: the grammar, the skill library, the models and the docs.
 
 In an installed wheel they sit in ``sctc/_data/``; in a source checkout (editable
-install) they are the top-level ``grammar/``, ``skills/`` and ``models/`` folders.
+install) they are the top-level ``grammar/``, ``skills/``, ``models/`` and ``docs/`` folders.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ _PKG = Path(__file__).resolve().parent
 
 
 def data_dir(name: str) -> Path:
-    """Return the bundled folder ``name`` (``grammar``, ``skills`` or ``models``)."""
+    """Return the bundled folder ``name`` (``grammar``, ``skills``, ``models`` or ``docs``)."""
     installed = _PKG / "_data" / name
     if installed.is_dir():
         return installed
@@ -29,3 +29,12 @@ def skills_dir() -> Path:
 
 def models_dir() -> Path:
     return data_dir("models")
+
+
+def docs_dir() -> Path:
+    return data_dir("docs")
+
+
+def diagnostics_doc_uri() -> str:
+    """``file:`` URI of the language reference's list of diagnostic codes, as installed."""
+    return (docs_dir() / "language.md").as_uri() + "#diagnostics"

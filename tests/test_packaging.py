@@ -52,6 +52,7 @@ def test_wheel_install_compiles_bundled_skill(tmp_path: Path):
     assert (data / "pour_water.sct").is_file()
     assert (data.parent / "grammar" / "sct.lark").is_file()
     assert (data.parent / "models" / "objects" / "classes.yaml").is_file()
+    assert (data.parent / "docs" / "language.md").is_file()  # SARIF's informationUri
     sctc = env_dir / "bin" / "sctc"
     r = subprocess.run(
         [str(sctc), "compile", str(data / "pour_water.sct")],

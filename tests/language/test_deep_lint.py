@@ -77,6 +77,7 @@ def test_sarif_output():
     import json
     import subprocess
     import sys
+    import urllib.parse
 
     r = subprocess.run(
         [
@@ -96,6 +97,10 @@ def test_sarif_output():
     assert sarif["version"] == "2.1.0" and sarif["$schema"].endswith("sarif-2.1.0.json")
     run = sarif["runs"][0]
     assert run["tool"]["driver"]["name"] == "sctc"
+    info = run["tool"]["driver"]["informationUri"]  # the diagnostics list of sctc's own docs
+    doc = Path(urllib.parse.urlparse(info).path)
+    assert info.startswith("file://") and info.endswith("#diagnostics") and doc.is_file()
+    assert "## Diagnostics" in doc.read_text()
     rule_ids = {r["id"] for r in run["tool"]["driver"]["rules"]}
     (res,) = [x for x in run["results"] if x["ruleId"] == "chatter"]
     assert res["level"] == "error" and res["ruleId"] in rule_ids
