@@ -11,7 +11,7 @@ from sctc.analyze.lint import check_block_names, lint
 from sctc.analyze.program import Program, load_program
 from sctc.diagnostics import Diagnostic, error, sort_key
 from sctc.lower.skill import lower_skill
-from sctc.objects.db import ObjectDB, load_db
+from sctc.objects.db import ObjectDB, load_db_checked
 
 
 class CheckResult(NamedTuple):
@@ -77,8 +77,11 @@ def check_file(
 
     ``instance_classes`` maps roles to the classes of the world objects they will be bound
     to, so that frames come from those objects (a thermos's tip, not a generic bottle's)."""
-    db = db or load_db()
+    db_diags: list[Diagnostic] = []
+    if db is None:  # the classes on the search path; a broken class file is a diagnostic
+        db, db_diags = load_db_checked()
     program, diags = load_program(path, extra_roots)
+    diags = db_diags + diags
     if program is None:
         return CheckResult(None, _dedupe(diags), _raw_sources(path), None)
     sources = program.source_map

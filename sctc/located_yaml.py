@@ -1,4 +1,5 @@
-"""Safe YAML with positions: every value knows its line and column.
+"""Safe YAML with positions (skills, object classes, worlds): every value knows its line and
+column.
 
 Only YAML's core scalar types are constructed (PyYAML's SafeConstructor for str, int,
 float, bool, null); any other tag (``!!python/object``...) is an error. Aliases are
@@ -94,9 +95,9 @@ class _Builder:
             if node.tag not in _SCALAR_TAGS:
                 raise YamlError(
                     "yaml-tag",
-                    f"YAML tag `{node.tag}` is not allowed in a skill",
+                    f"YAML tag `{node.tag}` is not allowed here",
                     self.span(node),
-                    "skills hold plain data: numbers, strings, lists",
+                    "sctc files hold plain data: numbers, strings, lists",
                 )
             ctor = SafeConstructor.yaml_constructors[node.tag]
             try:
@@ -107,13 +108,13 @@ class _Builder:
         if isinstance(node, yaml.SequenceNode):
             if node.tag not in ("tag:yaml.org,2002:seq",):
                 raise YamlError(
-                    "yaml-tag", f"YAML tag `{node.tag}` is not allowed in a skill", self.span(node)
+                    "yaml-tag", f"YAML tag `{node.tag}` is not allowed here", self.span(node)
                 )
             return LV([self.build(n, depth + 1) for n in node.value], self.span(node))
         if isinstance(node, yaml.MappingNode):
             if node.tag not in ("tag:yaml.org,2002:map",):
                 raise YamlError(
-                    "yaml-tag", f"YAML tag `{node.tag}` is not allowed in a skill", self.span(node)
+                    "yaml-tag", f"YAML tag `{node.tag}` is not allowed here", self.span(node)
                 )
             out: dict[str, LV] = {}
             keys: list[tuple[str, Span]] = []

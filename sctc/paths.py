@@ -38,3 +38,15 @@ def docs_dir() -> Path:
 def diagnostics_doc_uri() -> str:
     """``file:`` URI of the language reference's list of diagnostic codes, as installed."""
     return (docs_dir() / "language.md").as_uri() + "#diagnostics"
+
+
+SCENES: tuple[str, ...] = ("edan", "kitchen", "drawer", "door")
+
+
+def scene_path(name: str) -> Path:
+    """MJCF file of scene ``name`` (``edan`` is the robot alone on a floor)."""
+    if name not in SCENES:
+        raise KeyError(f"unknown scene {name!r}: use one of {SCENES}")
+    if name == "edan":
+        return models_dir() / "edan" / "scene.xml"
+    return models_dir() / "scenes" / f"{name}.xml"

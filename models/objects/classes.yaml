@@ -1,4 +1,6 @@
 # The object database: classes with named frames and properties, and inheritance (`is`).
+# Properties are numbers with their units (`25 cm`, `0.9 kg`); skills read them as
+# `role.name` (`door.grasp_radius`), in SI units.
 # Frames are offsets from the object's origin: xyz [m], rpy [rad] (R = Rz(yaw) Ry(pitch) Rx(roll)).
 # A frame with `facing` is derived at run time: origin at `body`, z up (along the world's z),
 # x the horizontal direction towards `toward` ([role, frame]; `goal` is the skill's target).
@@ -15,7 +17,6 @@ object:
 container:
   is: object
   doc: Holds liquid; has an opening.
-  properties: {volume_l: 0.3}
   frames:
     opening: {xyz: [0, 0, 0.10]}
     grasp: {xyz: [0, 0, 0.05]}
@@ -26,7 +27,7 @@ container:
 bottle:
   is: container
   doc: A container with a narrow opening, grasped around its body and tilted to pour.
-  properties: {height_m: 0.25, radius_m: 0.04, mass_kg: 0.8}
+  properties: {height: 25 cm, radius: 4 cm, mass: 0.8 kg}
   frames:
     opening: {xyz: [0, 0, 0.25]}
     tip: {xyz: [0.037, 0, 0.25]}
@@ -35,7 +36,7 @@ bottle:
 thermos:
   is: bottle
   doc: The pilot study's thermos, full of water (sites of models/scenes/kitchen.xml).
-  properties: {height_m: 0.25, radius_m: 0.04, mass_kg: 0.9}
+  properties: {height: 25 cm, radius: 4 cm, mass: 0.9 kg}
   frames:
     opening: {xyz: [0, 0, 0.25]}
     tip: {xyz: [0.037, 0, 0.22]}  # the spout, opposite the palm: it pours over it
@@ -44,7 +45,7 @@ thermos:
 mug:
   is: container
   doc: An open cup, the pouring target (sites of models/scenes/kitchen.xml).
-  properties: {height_m: 0.10, radius_m: 0.04, mass_kg: 0.3}
+  properties: {height: 10 cm, radius: 4 cm, mass: 0.3 kg}
   frames:
     opening: {xyz: [0, 0, 0.10]}
     grasp: {xyz: [-0.045, 0, 0.05], rpy: [-1.5707963, 0, -1.5707963]}
@@ -61,7 +62,7 @@ drawer:
   doc: A drawer on a slide; origin on the floor under the closed drawer's front face, x out of
     the cabinet (the way it opens), z up. The frames move with the drawer (sites of
     models/scenes/drawer.xml); `grasp` has z into the cabinet, for a palm facing the handle.
-  properties: {travel_m: 0.35}
+  properties: {travel: 35 cm}
   frames:
     handle: {xyz: [0.05, 0, 0.68]}
     grasp: {xyz: [0.075, 0, 0.625], rpy: [0, -1.5707963, 0]}
@@ -71,7 +72,10 @@ door:
   doc: A hinged door leaf that opens away from the approach side; origin on the hinge axis at
     floor level, x normal to the closed leaf pointing the way it opens, y along the leaf from
     the hinge to its free edge, z up. It turns with the leaf (sites of models/scenes/door.xml).
-  properties: {width_m: 0.744, height_m: 2.0}
+  properties:
+    width: 74.4 cm
+    height: 2 m
+    grasp_radius: 65 cm  # from the hinge axis to the grasp frame, in the leaf's plane
   frames:
     hinge: {}  # the hinge axis, z up
     handle: {xyz: [-0.067, 0.64, 1.0]}
@@ -82,7 +86,7 @@ doorway:
   doc: The opening a door closes; origin on the hinge axis at floor level, x the passage
     direction, y along the opening away from the hinge, z up (the closed door's frame). It does
     not move.
-  properties: {width_m: 0.76}
+  properties: {width: 76 cm}
   frames:
     passage: {xyz: [-0.02, 0.38, 0]}
     beyond: {xyz: [1.0, 0.38, 0]}
@@ -90,7 +94,7 @@ doorway:
 
 wheelchair:
   doc: EDAN's power wheelchair; origin at floor level in the chair's centre, x forward, z up.
-  properties: {length_m: 1.1, width_m: 0.65, mass_kg: 150}
+  properties: {length: 1.1 m, width: 65 cm, mass: 150 kg}
   frames:
     origin: {}
     seat: {xyz: [0, 0, 0.5]}

@@ -10,6 +10,11 @@
 -->
 <mujoco model="door">
   <include file="../edan/scene.xml"/>
+  <!-- the objects a world file may place (instance:class); the rest is the scene's
+       furniture (sctc.objects.world) -->
+  <custom>
+    <text name="sctc.objects" data="door:door doorway:doorway"/>
+  </custom>
 
   <!-- objects at rest sleep until the robot touches them -->
   <option>

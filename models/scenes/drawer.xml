@@ -6,6 +6,11 @@
 -->
 <mujoco model="drawer">
   <include file="../edan/scene.xml"/>
+  <!-- the objects a world file may place (instance:class); the rest is the scene's
+       furniture (sctc.objects.world) -->
+  <custom>
+    <text name="sctc.objects" data="drawer:drawer"/>
+  </custom>
 
   <!-- objects at rest sleep until the robot touches them -->
   <option>

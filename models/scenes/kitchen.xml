@@ -9,6 +9,11 @@
 -->
 <mujoco model="kitchen">
   <include file="../edan/scene.xml"/>
+  <!-- the objects a world file may place (instance:class); the rest is the scene's
+       furniture (sctc.objects.world) -->
+  <custom>
+    <text name="sctc.objects" data="thermos:thermos mug:mug"/>
+  </custom>
 
   <!-- the resting liquid sleeps until something touches the thermos.
        A stiffer elliptic friction cone (impratio 100) and torsional friction 0.05 on the

@@ -21,6 +21,7 @@ from sctc import artifact
 from sctc.codegen import compile_skill
 from sctc.codegen.compile import CompiledSkill
 from sctc.control.whole_body import BaseCommand
+from sctc.diagnostics import has_errors, render_text, sort_key
 from sctc.episode.manual import MODES, ManualConfig, ManualControl
 from sctc.episode.mapping import phase_mapping
 from sctc.episode.observation import Command, Observation, User
@@ -108,6 +109,18 @@ def load_skill(task: TaskSpec, world: WorldFile, db: ObjectDB) -> CompiledSkill:
     return compile_skill(res.skill)
 
 
+def _sources(diags) -> dict[str, str]:
+    """The text of each file the diagnostics point into (for their caret lines)."""
+    out = {}
+    for d in diags:
+        if d.span is not None and d.span.path not in out:
+            try:
+                out[d.span.path] = Path(d.span.path).read_text(encoding="utf-8")
+            except (OSError, UnicodeDecodeError):
+                pass
+    return out
+
+
 def _placements(world: WorldFile) -> dict[str, np.ndarray]:
     out = {i.name: pose_matrix(i.pose) for i in world.instances}
     out["wheelchair"] = pose_matrix(world.wheelchair)
@@ -151,8 +164,11 @@ class Episode:
         self.pose_error = pose_error
         db = load_db()
         wfile, diags = load_world(world or task.world, db)
-        if wfile is None or any(getattr(d, "severity", "") == "error" for d in diags):
-            raise EpisodeError(f"world {world or task.world!r} does not load: {diags}")
+        if wfile is None or has_errors(diags):
+            raise EpisodeError(
+                f"world {world or task.world!r} does not load:\n"
+                + render_text(sorted(diags, key=sort_key), _sources(diags)).rstrip()
+            )
         missing = [i for _, i in task.binding if i not in {x.name for x in wfile.instances}]
         if missing:
             raise EpisodeError(f"world {wfile.path} has no instances {missing}; add them")

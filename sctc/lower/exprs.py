@@ -183,6 +183,10 @@ class ExprLowerer:
                         f"the interface declares: {', '.join(self.scope.channels) or 'nothing'}",
                     )
                 )
+        if len(expr.parts) == 2:
+            prop = self.scope.property(head, expr.parts[1])
+            if prop is not None:  # a number of the object's class, in SI units
+                return ir.Const(prop.value), prop.dim
         frame, dof = self.scope.frame_dof(expr)
         return ir.Dof(frame, dof, ref), dof_dim(dof)
 

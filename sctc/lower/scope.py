@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 from sctc import ir
 from sctc.diagnostics import Diagnostic, did_you_mean, error
-from sctc.objects.db import ObjectDB
+from sctc.objects.db import ObjectDB, Property
 from sctc.parse import ast as A
 
 DOF_ALIASES = {
@@ -65,6 +65,20 @@ class Scope:
     # ----------------------------------------------------------------- frames
     def names(self) -> list[str]:
         return list(self.roles) + list(self.frames) + list(BUILTIN_ROLES) + list(self.channels)
+
+    def role_class(self, role: str) -> str | None:
+        """The class whose frames and properties ``role`` has (None: not a role)."""
+        if role in self.roles:
+            return self.roles[role].frame_cls
+        return BUILTIN_ROLES.get(role)
+
+    def property(self, role: str, name: str) -> Property | None:
+        """Property ``name`` of the object bound to ``role`` [SI], if it is one (a frame of
+        the same name wins; classes cannot define both)."""
+        cls = self.role_class(role)
+        if cls is None or name in self.db.frames(cls):
+            return None
+        return self.db.properties(cls).get(name)
 
     def role_frame(self, role: str, frame: str, span) -> ir.FrameExpr:
         """Frame ``frame`` of the object bound to ``role``."""
@@ -131,13 +145,25 @@ class Scope:
                 default = "tcp" if head == "ee" else "origin"
                 frame, rest = self.role_frame(head, default, ref.span), parts[1:]
                 if rest and rest[0] not in DOF_ALIASES and rest[0] not in ("position",):
+                    props = self.db.properties(cls)
+                    if rest[0] in props:
+                        raise ResolveError(
+                            error(
+                                "property-not-frame",
+                                f"`{head}.{rest[0]}` is a property of `{cls}` "
+                                f"({props[rest[0]].text}), not a frame",
+                                ref.span,
+                                f"use it where a number goes, e.g. `radius = {head}.{rest[0]}`",
+                            )
+                        )
                     raise ResolveError(
                         error(
                             "unknown-frame",
                             f"`{head}` is a `{cls}`, which has no frame `{rest[0]}`",
                             ref.span,
-                            did_you_mean(rest[0], list(specs) + list(DOF_ALIASES))
-                            or f"its frames are: {', '.join(sorted(specs))}",
+                            did_you_mean(rest[0], list(specs) + list(DOF_ALIASES) + list(props))
+                            or f"its frames are: {', '.join(sorted(specs))}"
+                            + (f"; its properties: {', '.join(sorted(props))}" if props else ""),
                         )
                     )
         else:

@@ -1,19 +1,42 @@
-"""Object classes with named frames and properties, and single inheritance."""
+"""Object classes with named frames and typed properties, and single inheritance.
+
+Classes come from YAML files: the bundled ``models/objects/*.yaml``, then the ``objects/``
+folder of each ``$SCTC_PATH`` root, then each folder named with ``--objects DIR``. A class
+is defined once; a user class may derive from a bundled one (``is: container``).
+
+A property is a number with its unit, written ``65 cm``, ``80 deg`` or ``0.9 kg`` (a bare
+number is dimensionless) and stored in SI units; skills read it as ``role.name``.
+"""
 
 from __future__ import annotations
 
+import os
+import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-import yaml
-
-from sctc.ir import IDENTITY, Pose
+from sctc.analyze import units as U
+from sctc.diagnostics import Diagnostic, did_you_mean, error
+from sctc.ir import IDENTITY, Pose, Span
+from sctc.located_yaml import LV, YamlError, load_located
 from sctc.paths import models_dir
+
+# names a property may not take: they already mean something after `role.`
+RESERVED = frozenset({"x", "y", "z", "roll", "pitch", "yaw", "alpha", "beta", "gamma",
+                      "position", "orientation"})  # fmt: skip
+CLASS_KEYS = ("is", "doc", "frames", "properties")
+_QUANTITY = re.compile(r"^\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*([A-Za-z*/]*)\s*$")
 
 
 class ObjectDBError(ValueError):
-    """The object database file is malformed; the message names the class and field."""
+    """The object classes do not load; ``diagnostics`` say where and why."""
+
+    def __init__(self, diagnostics: list[Diagnostic]):
+        self.diagnostics = diagnostics
+        first = diagnostics[0] if diagnostics else None
+        where = f"{first.span.path}:{first.span.line}: " if first and first.span else ""
+        super().__init__(where + (first.message if first else "object classes do not load"))
 
 
 @dataclass(frozen=True)
@@ -27,12 +50,24 @@ class FrameSpec:
 
 
 @dataclass(frozen=True)
+class Property:
+    """A typed property: ``value`` in SI units, its dimension, and how it was written."""
+
+    name: str
+    value: float
+    dim: U.Dim = U.NONE
+    text: str = ""
+    span: Span | None = None
+
+
+@dataclass(frozen=True)
 class ClassInfo:
     name: str
     parent: str | None
     doc: str = ""
     frames: tuple[FrameSpec, ...] = ()
-    properties: tuple[tuple[str, float], ...] = ()
+    properties: tuple[Property, ...] = ()
+    span: Span | None = None  # where the class is defined
 
 
 @dataclass(frozen=True)
@@ -47,6 +82,9 @@ class ObjectDB:
 
     def has(self, name: str) -> bool:
         return self._get(name) is not None
+
+    def info(self, name: str) -> ClassInfo | None:
+        return self._get(name)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -74,77 +112,296 @@ class ObjectDB:
                 out[f.name] = f
         return out
 
-    def properties(self, name: str) -> dict[str, float]:
-        out: dict[str, float] = {}
+    def properties(self, name: str) -> dict[str, Property]:
+        """All properties of a class [SI], inherited ones overridden by the subclass's."""
+        out: dict[str, Property] = {}
         for c in reversed(self.ancestry(name)):
             info = self._get(c)
             assert info is not None
-            out.update(dict(info.properties))
+            out.update({p.name: p for p in info.properties})
         return out
 
 
-def _vec3(v: object, where: str) -> tuple[float, float, float]:
-    if not (isinstance(v, list) and len(v) == 3 and all(isinstance(x, (int, float)) for x in v)):
-        raise ObjectDBError(f"{where}: expected a list of three numbers, got {v!r}")
-    return (float(v[0]), float(v[1]), float(v[2]))
+# ---------------------------------------------------------------------- parsing
+def parse_quantity(v: object) -> tuple[float, U.Dim]:
+    """``"65 cm"`` -> (0.65, LENGTH); a bare number is dimensionless. Raises ValueError."""
+    if isinstance(v, bool) or v is None:
+        raise ValueError(f"expected a number with its unit, got {v!r}")
+    if isinstance(v, (int, float)):
+        return float(v), U.NONE
+    m = _QUANTITY.match(str(v))
+    if not m:
+        raise ValueError(f"expected a number with its unit (`65 cm`, `80 deg`), got {v!r}")
+    value = float(m.group(1))
+    if not m.group(2):
+        return value, U.NONE
+    try:
+        scale, dim = U.parse_unit(m.group(2))
+    except U.UnitError as exc:
+        raise ValueError(f"{exc} in {v!r}") from None
+    return value * scale, dim
 
 
-def parse_db(data: object, source: str = "<db>") -> ObjectDB:
-    if not isinstance(data, dict):
-        raise ObjectDBError(f"{source}: the top level must map class names to classes")
-    classes: list[ClassInfo] = []
-    for name, body in data.items():
-        if not isinstance(body, dict):
-            raise ObjectDBError(f"{source}: class `{name}` must be a mapping")
-        frames: list[FrameSpec] = []
-        for fname, fb in (body.get("frames") or {}).items():
-            fb = fb or {}
-            where = f"{source}: {name}.frames.{fname}"
-            if "facing" in fb:
-                fc = fb["facing"]
-                toward = fc.get("toward")
-                if not (isinstance(toward, list) and len(toward) == 2):
-                    raise ObjectDBError(f"{where}.facing.toward: expected [role, frame]")
-                frames.append(
-                    FrameSpec(
-                        str(fname),
-                        IDENTITY,
-                        str(fc.get("body", "origin")),
-                        (str(toward[0]), str(toward[1])),
+def _vec3(v: LV | None, where: str, diags: list[Diagnostic], span: Span) -> tuple[float, ...]:
+    if v is None:
+        return (0.0, 0.0, 0.0)
+    items = v.value if isinstance(v.value, list) else None
+    if not (
+        items is not None
+        and len(items) == 3
+        and all(isinstance(x.value, (int, float)) and not isinstance(x.value, bool) for x in items)
+    ):
+        diags.append(error("class-format", f"{where}: expected three numbers", v.span or span))
+        return (0.0, 0.0, 0.0)
+    return tuple(float(x.value) for x in items)  # type: ignore[arg-type]
+
+
+def _frame(cls: str, fname: str, fb: LV, diags: list[Diagnostic]) -> FrameSpec | None:
+    where = f"{cls}.frames.{fname}"
+    if fb.value is None:
+        return FrameSpec(fname)
+    if not fb.is_map:
+        diags.append(error("class-format", f"{where}: expected {{xyz: [..], rpy: [..]}}", fb.span))
+        return None
+    for k, ks in fb.keys:
+        if k not in ("xyz", "rpy", "facing"):
+            diags.append(
+                error(
+                    "class-format",
+                    f"{where}: unknown key `{k}`",
+                    ks,
+                    did_you_mean(k, ("xyz", "rpy", "facing")) or "a frame has xyz, rpy or facing",
+                )
+            )
+    fc = fb.get("facing")
+    if fc is not None:
+        toward = fc.get("toward") if fc.is_map else None
+        pair = toward.value if toward is not None else None
+        if not (isinstance(pair, list) and len(pair) == 2):
+            diags.append(
+                error("class-format", f"{where}.facing.toward: expected [role, frame]", fc.span)
+            )
+            return None
+        body = fc.get("body")
+        return FrameSpec(
+            fname,
+            IDENTITY,
+            str(body.value) if body is not None else "origin",
+            (str(pair[0].value), str(pair[1].value)),
+        )
+    xyz = _vec3(fb.get("xyz"), where + ".xyz", diags, fb.span)
+    rpy = _vec3(fb.get("rpy"), where + ".rpy", diags, fb.span)
+    return FrameSpec(fname, Pose(xyz, rpy))  # type: ignore[arg-type]
+
+
+def _properties(cls: str, pb: LV, diags: list[Diagnostic]) -> tuple[Property, ...]:
+    if pb.value is None:
+        return ()
+    if not pb.is_map:
+        diags.append(error("class-format", f"{cls}.properties: expected name: value", pb.span))
+        return ()
+    out = []
+    for pname, ps in pb.keys:
+        pv = pb.value[pname]  # type: ignore[index]
+        if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", pname) or pname in RESERVED:
+            diags.append(
+                error(
+                    "class-format",
+                    f"`{pname}` cannot name a property of `{cls}`",
+                    ps,
+                    "use a plain name that is not a DoF or axis (x, pitch, position, ...)",
+                )
+            )
+            continue
+        try:
+            value, dim = parse_quantity(pv.value)
+        except ValueError as exc:
+            diags.append(error("property-value", f"{cls}.{pname}: {exc}", pv.span))
+            continue
+        out.append(Property(pname, value, dim, str(pv.value), pv.span))
+    return tuple(out)
+
+
+def parse_classes(root: LV | None, path: str, diags: list[Diagnostic]) -> list[ClassInfo]:
+    """The classes of one located YAML file; problems are appended to ``diags``."""
+    if root is None:
+        return []
+    if not root.is_map:
+        diags.append(error("class-format", "a class file maps class names to classes", root.span))
+        return []
+    classes = []
+    for name, ks in root.keys:
+        body: LV = root.value[name]  # type: ignore[index]
+        if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name):
+            diags.append(error("class-format", f"`{name}` is not a class name", ks))
+            continue
+        if body.value is None:
+            body = LV({}, body.span)
+        if not body.is_map:
+            diags.append(error("class-format", f"class `{name}` must be a mapping", body.span))
+            continue
+        for k, kspan in body.keys:
+            if k not in CLASS_KEYS:
+                diags.append(
+                    error(
+                        "class-format",
+                        f"class `{name}`: unknown key `{k}`",
+                        kspan,
+                        did_you_mean(k, CLASS_KEYS) or f"a class has {', '.join(CLASS_KEYS)}",
                     )
                 )
+        frames: list[FrameSpec] = []
+        fb = body.get("frames")
+        if fb is not None and fb.value is not None:
+            if not fb.is_map:
+                diags.append(error("class-format", f"{name}.frames: expected a mapping", fb.span))
             else:
-                xyz = _vec3(fb.get("xyz", [0, 0, 0]), where + ".xyz")
-                rpy = _vec3(fb.get("rpy", [0, 0, 0]), where + ".rpy")
-                frames.append(FrameSpec(str(fname), Pose(xyz, rpy)))
-        props = tuple(
-            (str(k), float(v))
-            for k, v in (body.get("properties") or {}).items()
-            if isinstance(v, (int, float))
-        )
+                for fname, _ in fb.keys:
+                    f = _frame(name, fname, fb.value[fname], diags)  # type: ignore[index]
+                    if f is not None:
+                        frames.append(f)
+        pb = body.get("properties")
+        props = _properties(name, pb, diags) if pb is not None else ()
+        names = {f.name for f in frames}
+        for p in props:
+            if p.name in names:
+                diags.append(
+                    error(
+                        "class-format",
+                        f"`{name}` has a frame and a property both named `{p.name}`",
+                        p.span,
+                        "rename one: `role.name` must mean one thing",
+                    )
+                )
         parent = body.get("is")
+        doc = body.get("doc")
         classes.append(
             ClassInfo(
-                str(name),
-                str(parent) if parent else None,
-                str(body.get("doc", "")),
+                name,
+                str(parent.value) if parent is not None and parent.value else None,
+                str(doc.value) if doc is not None and doc.value is not None else "",
                 tuple(frames),
                 props,
+                ks,
             )
         )
-    db = ObjectDB(tuple(classes))
+    return classes
+
+
+def link(classes: list[ClassInfo], diags: list[Diagnostic]) -> ObjectDB:
+    """One database from the classes of several files: each defined once, parents known."""
+    seen: dict[str, ClassInfo] = {}
     for c in classes:
-        if c.parent and not db.has(c.parent):
-            raise ObjectDBError(
-                f"{source}: class `{c.name}` is a `{c.parent}`, which is not defined"
+        if c.name in seen:
+            first = seen[c.name].span
+            diags.append(
+                error(
+                    "duplicate-class",
+                    f"class `{c.name}` is defined twice",
+                    c.span,
+                    f"it is already defined at {first.path}:{first.line}; derive a new class "
+                    f"from it instead (`my_{c.name}: {{is: {c.name}}}`)"
+                    if first
+                    else None,
+                )
             )
+            continue
+        seen[c.name] = c
+    db = ObjectDB(tuple(seen.values()))
+    for c in db.classes:
+        if c.parent and not db.has(c.parent):
+            diags.append(
+                error(
+                    "unknown-class",
+                    f"class `{c.name}` is a `{c.parent}`, which is not defined",
+                    c.span,
+                    did_you_mean(c.parent, db.names) or f"classes: {', '.join(db.names)}",
+                )
+            )
+    for c in db.classes:  # a cycle in `is` would make ancestry stop early: say so
+        cur, chain = c, [c.name]
+        while cur.parent and db.has(cur.parent):
+            if cur.parent in chain:
+                diags.append(error("class-cycle", f"class `{c.name}` derives from itself", c.span))
+                break
+            chain.append(cur.parent)
+            cur = db.info(cur.parent)  # type: ignore[assignment]
     return db
 
 
-@lru_cache(maxsize=8)
-def load_db(path: str | None = None) -> ObjectDB:
-    """Load the object database (default: the bundled ``models/objects/classes.yaml``)."""
-    p = Path(path) if path else models_dir() / "objects" / "classes.yaml"
-    with open(p, encoding="utf-8") as fh:
-        data = yaml.safe_load(fh)
-    return parse_db(data, str(p))
+def parse_db(data: object, source: str = "<db>") -> ObjectDB:
+    """A database from already-loaded plain YAML data (no positions). Raises ObjectDBError."""
+    import yaml
+
+    text = yaml.safe_dump(data, sort_keys=False)
+    diags: list[Diagnostic] = []
+    try:
+        root = load_located(text, source)
+    except YamlError as e:
+        raise ObjectDBError([error(e.code, e.message, e.span, e.hint)]) from None
+    db = link(parse_classes(root, source, diags), diags)
+    if diags:
+        raise ObjectDBError(diags)
+    return db
+
+
+# ---------------------------------------------------------------------- files
+def class_dirs(extra: tuple[str, ...] = ()) -> tuple[Path, ...]:
+    """Folders of class files, in load order: bundled, ``$SCTC_PATH``'s ``objects/``, extra."""
+    dirs = [models_dir() / "objects"]
+    env = os.environ.get("SCTC_PATH", "")
+    dirs += [Path(p) / "objects" for p in env.split(os.pathsep) if p]
+    dirs += [Path(p) for p in extra]
+    out: list[Path] = []
+    for d in dirs:
+        r = d.resolve()
+        if r.is_dir() and r not in out:
+            out.append(r)
+    return tuple(out)
+
+
+def class_files(extra: tuple[str, ...] = ()) -> tuple[Path, ...]:
+    return tuple(f for d in class_dirs(extra) for f in sorted(d.glob("*.yaml")))
+
+
+@lru_cache(maxsize=16)
+def _load(files: tuple[tuple[str, int], ...]) -> tuple[ObjectDB, tuple[Diagnostic, ...]]:
+    diags: list[Diagnostic] = []
+    classes: list[ClassInfo] = []
+    for path, _mtime in files:
+        try:
+            text = Path(path).read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            diags.append(error("cannot-read", f"cannot read {path}: {exc}", Span(path, 1, 1)))
+            continue
+        try:
+            root = load_located(text, path)
+        except YamlError as e:
+            diags.append(error(e.code, e.message, e.span, e.hint))
+            continue
+        classes += parse_classes(root, path, diags)
+    return link(classes, diags), tuple(diags)
+
+
+def load_db_checked(
+    extra: tuple[str, ...] = (), path: str | None = None
+) -> tuple[ObjectDB, list[Diagnostic]]:
+    """All classes on the search path (or only the file ``path``) and what is wrong with
+    them. The database holds every class that loaded."""
+    files = (Path(path),) if path else class_files(tuple(extra))
+    stamp = []
+    for f in files:
+        try:
+            stamp.append((str(f), f.stat().st_mtime_ns))
+        except OSError:
+            stamp.append((str(f), -1))
+    db, diags = _load(tuple(stamp))
+    return db, list(diags)
+
+
+def load_db(path: str | None = None, extra: tuple[str, ...] = ()) -> ObjectDB:
+    """The object database; raises :class:`ObjectDBError` if any class file is wrong."""
+    db, diags = load_db_checked(tuple(extra), path)
+    if diags:
+        raise ObjectDBError(diags)
+    return db

@@ -4,25 +4,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import mujoco
 import numpy as np
 
-from sctc.paths import models_dir
+from sctc.paths import scene_path
 from sctc.sim.liquid import LiquidModel, compile_liquid, split_liquid
 from sctc.sim.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS, RobotIndex, robot_index
-
-SCENES: tuple[str, ...] = ("edan", "kitchen", "drawer", "door")
-
-
-def scene_path(name: str) -> Path:
-    """MJCF file of scene ``name`` (``edan`` is the robot alone on a floor)."""
-    if name not in SCENES:
-        raise KeyError(f"unknown scene {name!r}: use one of {SCENES}")
-    if name == "edan":
-        return models_dir() / "edan" / "scene.xml"
-    return models_dir() / "scenes" / f"{name}.xml"
 
 
 @dataclass(frozen=True)

@@ -12,9 +12,9 @@ from pathlib import Path
 
 from sctc.diagnostics import Diagnostic, did_you_mean, error
 from sctc.ir import DOFS, Span
+from sctc.located_yaml import LV, YamlError, load_located
 from sctc.objects.db import ObjectDB, load_db
 from sctc.parse import ast as A
-from sctc.yamlskill.located import LV, YamlError, load_located
 
 DOF_UNITS = {"x": "m", "y": "m", "z": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
 SKILL_KEYS = {
