@@ -3,17 +3,26 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from sctc import __version__
-from sctc.diagnostics import Diagnostic, render_json, render_sarif, render_text, summary
+
+if TYPE_CHECKING:
+    from sctc.diagnostics import Diagnostic
+
+# Start-up imports only argparse and sctc itself: each command imports what it uses when it
+# runs (`sctc --version` and `sctc lint` in an editor hook must not load the simulation).
+# These commands need the runtime and simulation packages (`sctc.commands`, `sctc.tablet`).
+OPTIONAL_COMMANDS = ("run", "demo", "study", "bench", "tablet")
 
 
 def _print_diags(
     diags: list[Diagnostic], sources: dict[str, str], fmt: str, stream=sys.stderr
 ) -> None:
+    from sctc.diagnostics import render_json, render_sarif, render_text
+
     if fmt == "json":
         print(render_json(diags), file=sys.stdout)
     elif fmt == "sarif":
@@ -46,6 +55,8 @@ def _check(args, run_lint: bool) -> tuple[int, list]:
 
 
 def cmd_compile(args) -> int:
+    from sctc.diagnostics import summary
+
     code, results = _check(args, run_lint=False)
     if code:
         if args.format == "text":
@@ -89,6 +100,8 @@ def cmd_compile(args) -> int:
 
 
 def cmd_lint(args) -> int:
+    from sctc.diagnostics import summary
+
     code, results = _check(args, run_lint=True)
     if args.format == "text":
         diags = [d for _, r in results for d in r.diagnostics]
@@ -169,6 +182,8 @@ def cmd_convert(args) -> int:
 
 
 def cmd_tasks(args) -> int:
+    import json
+
     from sctc.objects import load_db, load_world
     from sctc.tasks import available_tasks
 
@@ -300,7 +315,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _register_optional(sub) -> None:
-    """Commands whose implementation lives in other packages (runtime, simulation)."""
+    """Commands whose implementation lives in other packages (runtime, simulation).
+
+    Only their argument parsers are imported here (`sctc.commands`, `sctc.tablet.cli`: the
+    standard library at module level); a command imports the runtime and the simulation when
+    it runs, and :func:`main` reports a missing piece then (see :data:`OPTIONAL_COMMANDS`).
+    """
     try:
         from sctc import commands
         from sctc.tablet import cli as tablet_cli
@@ -320,6 +340,15 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return int(args.fn(args) or 0)
+    except ImportError as e:
+        if args.command not in OPTIONAL_COMMANDS:
+            raise
+        # a broken install: what used to be a warning at start-up, now for the command that
+        # needs the missing piece
+        print(f"sctc {args.command}: unavailable: {e}; a Python package or a system library "
+              "is missing (`bash .ci/setup` in a checkout installs both, or reinstall sctc "
+              "with pip)", file=sys.stderr)  # fmt: skip
+        return 1
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:

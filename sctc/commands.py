@@ -1,21 +1,26 @@
-"""Commands beyond the front end: `sctc run`, `sctc demo`, `sctc study`, `sctc bench`."""
+"""Commands beyond the front end: `sctc run`, `sctc demo`, `sctc study`, `sctc bench`.
+
+`sctc` imports this module to register the commands' arguments, for every command: at module
+level it imports the standard library only (and little of it); each command imports the
+runtime and the simulation when it runs.
+"""
 
 from __future__ import annotations
 
-import dataclasses
-import json
 import math
 import sys
 from pathlib import Path
 
 
 def cmd_bench(args) -> int:
+    import json
+
     from sctc.bench import format_table, run_bench
 
     sections = (
         tuple(args.only.split(","))
         if args.only
-        else ("frontend", "skills", "controller", "scenes", "tablet")
+        else ("frontend", "skills", "controller", "scenes", "tablet", "cli")
     )
 
     def progress(msg: str) -> None:
@@ -34,6 +39,8 @@ def cmd_bench(args) -> int:
 
 def _task_for(skill: str, task_name: str | None):
     """The task a skill file runs as: `--task`, else the bundled task of the same name."""
+    import dataclasses
+
     from sctc.episode import TASKS, EpisodeError
 
     path = Path(skill)
@@ -213,6 +220,8 @@ def cmd_demo(args) -> int:
 
 
 def cmd_study(args) -> int:
+    import json
+
     from sctc.study import format_table, print_progress, run_study
 
     tasks = (
@@ -294,6 +303,6 @@ def register(sub) -> None:
     c.add_argument(
         "--only",
         metavar="SECTIONS",
-        help="comma-separated: frontend, skills, controller, scenes, tablet",
+        help="comma-separated: frontend, skills, controller, scenes, tablet, cli",
     )
     c.set_defaults(fn=cmd_bench)

@@ -96,3 +96,38 @@ def test_bench_quick_controller_and_scenes():
     for name, goal in (("kitchen ", "5x"), ("drawer ", "10x"), ("door ", "10x")):
         assert any(s.startswith(f"scenes.{name}") and f"target ≥ {goal}" in s for s in table)
     assert any(s.startswith("scenes.kitchen.liquid_moving ") and "target ≥ 5x" in s for s in table)
+
+
+def test_bench_quick_cli():
+    """`sctc bench --only cli`: each command's median wall time, its ratio to
+    `python -c pass` and its target (the figures only: no speed is asserted here)."""
+    r = subprocess.run(
+        [sys.executable, "-m", "sctc.cli", "bench", "--quick", "--json", "--only", "cli"],
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    assert set(data) == {"cli", "machine"}
+    cli = data["cli"]
+    assert cli["runs"] == 2 and cli["skill"] == "pour_water.sct"
+    assert isinstance(cli["bytecode_cache"], bool)
+    cmds = cli["commands"]
+    targets = {"version": 0.2, "help": 0.2, "fmt_check": 0.5, "lint_no_geometry": 0.5,
+               "lint": 1.5}  # fmt: skip
+    assert set(cmds) == {"python", *targets}
+    assert cmds["python"]["argv"] == "python -c pass" and cmds["python"]["target_s"] is None
+    assert cmds["python"]["ratio"] == 1.0
+    assert cmds["lint_no_geometry"]["argv"] == "sctc lint --fast pour_water.sct"
+    for name, e in cmds.items():
+        assert e["exit_code"] == 0 and "error" not in e, (name, e)
+        assert e["wall_s"] > 0 and e["ratio"] > 0, (name, e)
+        assert len(e["runs_s"]) == 2 and all(t > 0 for t in e["runs_s"]), (name, e)
+        if name != "python":
+            assert e["target_s"] == targets[name], (name, e)
+    table = format_table(data).splitlines()
+    for name, goal in targets.items():
+        line = next(s for s in table if s.startswith(f"cli.{name} "))
+        assert f"target ≤ {goal:g} s" in line and "x python -c pass" in line, line
+    assert any(s.startswith("cli.python ") and "reference" in s for s in table)

@@ -37,16 +37,22 @@ def arm_reach() -> tuple[tuple[float, float, float], float]:
     of that radius holds every pose the arm reaches, so a phase found empty inside it is
     empty for the robot."""
     try:
+        # the model as sctc.control.dynamics.RobotModel builds it, without importing the
+        # controllers and the simulation (toppra, MuJoCo): `sctc lint` stays quick
         import pinocchio as pin
 
-        from sctc.control.dynamics import RobotModel
+        from sctc.paths import models_dir
 
-        robot = RobotModel()
-        q = np.zeros(robot.model.nq)
-        pin.forwardKinematics(robot.model, robot.data, q)
-        pin.updateFramePlacements(robot.model, robot.data)
-        shoulder = robot.data.oMi[robot.model.getJointId("arm_j2")].translation
-        reach = float(np.linalg.norm(robot.data.oMf[robot.tcp].translation - shoulder))
+        xml = models_dir() / "edan" / "edan.xml"  # sctc.sim.robot.edan_xml()
+        model = pin.buildModelFromMJCF(str(xml))
+        data = model.createData()
+        if not model.existFrame("ee.tcp"):  # sctc.sim.robot.TCP_SITE
+            raise KeyError("ee.tcp")
+        q = np.zeros(model.nq)
+        pin.forwardKinematics(model, data, q)
+        pin.updateFramePlacements(model, data)
+        shoulder = data.oMi[model.getJointId("arm_j2")].translation
+        reach = float(np.linalg.norm(data.oMf[model.getFrameId("ee.tcp")].translation - shoulder))
         return (float(shoulder[0]), float(shoulder[1]), float(shoulder[2])), reach
     except Exception:  # noqa: BLE001 - no model: the LWR's numbers (facts.md)
         return (0.1, -0.265, 0.86), 0.40 + 0.39 + 0.078 + 0.075
@@ -287,7 +293,7 @@ def check_geometry(
     from sctc.codegen import compile_skill
 
     try:
-        compiled = compile_skill(skill)
+        compiled = compile_skill(skill, profiles=False)  # never stepped: no toppra
         worlds = samples(skill, compiled, n_worlds, base=base)
     except Exception as exc:  # noqa: BLE001 - the analysis must not break lint
         return [

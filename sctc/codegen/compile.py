@@ -91,10 +91,15 @@ def check_skill(skill: ir.Skill) -> None:
             raise LoweringError(f"parameter name {r!r} is reserved; rename it")
 
 
-def compile_skill(skill: ir.Skill, weights: PoseWeights | None = None) -> CompiledSkill:
+def compile_skill(
+    skill: ir.Skill, weights: PoseWeights | None = None, *, profiles: bool = True
+) -> CompiledSkill:
     """Lower every phase of ``skill`` (raises :class:`LoweringError` with the location).
 
     ``weights``: the projection metric (default :class:`PoseWeights()`).
+    ``profiles``: sample each auto motion's progress profile with toppra (which takes over a
+    second to import); ``False`` leaves them empty (``Profile(duration, ())``), for analyses
+    that bind the skill but never step it (the geometric lint).
     """
     weights = weights or PoseWeights()
     check_skill(skill)
@@ -115,7 +120,10 @@ def compile_skill(skill: ir.Skill, weights: PoseWeights | None = None) -> Compil
                 n_soft=pf.n_soft,
                 hessian=pf.hessian,
                 transitions=tuple(t.target for t in p.transitions),
-                autos=tuple(toppra_profile(a.duration) for a in p.auto),
+                autos=tuple(
+                    toppra_profile(a.duration) if profiles else Profile(a.duration, ())
+                    for a in p.auto
+                ),
                 initial=p.initial,
                 terminal=p.terminal,
                 controller=_jsonable(dataclasses.asdict(p.controller)),

@@ -7,16 +7,34 @@ taking the 3-D input and the head switch (arm, wheelchair, tablet).
 
 from __future__ import annotations
 
-import asyncio
 import threading
 from pathlib import Path
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
-from sctc.tablet.loop import ControlLoop
-from sctc.tablet.server import TabletServer
-from sctc.tablet.session import Tablet
+if TYPE_CHECKING:
+    from sctc.tablet.loop import ControlLoop
+    from sctc.tablet.server import TabletServer
+    from sctc.tablet.session import Tablet
 
 __all__ = ["ControlLoop", "Tablet", "TabletHandle", "TabletServer", "start_tablet"]
+
+# imported on first use: `sctc --help` registers `sctc tablet` through sctc.tablet.cli, and
+# the session, loop and server load the simulation, numpy and websockets
+_LAZY = {
+    "ControlLoop": "sctc.tablet.loop",
+    "TabletServer": "sctc.tablet.server",
+    "Tablet": "sctc.tablet.session",
+}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 class TabletHandle(NamedTuple):
@@ -48,6 +66,12 @@ def start_tablet(
     timeout: float = 60.0,
 ) -> TabletHandle:
     """Start the simulation and the server in background threads; returns once it serves."""
+    import asyncio
+
+    from sctc.tablet.loop import ControlLoop
+    from sctc.tablet.server import TabletServer
+    from sctc.tablet.session import Tablet
+
     tablet = Tablet(world, user=user, seed=seed, out_dir=out_dir)
     tablet.reload_requested = True  # the loop builds the idle robot
     loop = ControlLoop(tablet, speed=speed, publish_hz=rate_hz)
