@@ -194,3 +194,49 @@ def test_the_docs_class_and_world_examples_load(tmp_path, monkeypatch):
     assert not diags and db.properties("cup")["max_tilt"].value == pytest.approx(0.6109, 1e-3)
     w, diags = load_world(str(_write(tmp_path, "w.yaml", world)), db)
     assert not diags and [i.name for i in w.instances] == ["thermos", "mug"]
+
+
+def test_roles_bind_by_class_and_an_ambiguous_choice_is_a_diagnostic(tmp_path):
+    from sctc.objects.binding import bind_roles, parse_binds
+    from sctc.objects.db import load_db
+
+    db = load_db()
+    pour = check_file(skills_dir() / "pour_water.sct").skill
+    world, _ = load_world("kitchen", db)
+    b = bind_roles(pour, world, db)
+    assert b.ok and b.roles == (("grasped", "thermos"), ("target", "mug"))
+    door = check_file(skills_dir() / "open_door.sct").skill
+    world, _ = load_world("door", db)
+    assert bind_roles(door, world, db).roles == (("door", "door"), ("doorway", "doorway"))
+    # a skill for any container, in the kitchen: the thermos and the mug both fit
+    grasp = _write(
+        tmp_path,
+        "reach.sct",
+        """\
+        import "lib/motion.sct"
+
+        skill reach(thing: container)
+          interface: x1, x2, x3, trigger
+          phase go initial
+            use translate()
+            -> done success when trigger
+        """,
+    )
+    skill = check_file(grasp).skill
+    world, _ = load_world("kitchen", db)
+    b = bind_roles(skill, world, db)
+    (d,) = b.diagnostics
+    assert d.code == "ambiguous-binding" and "thermos, mug" in d.message
+    assert d.hint == "choose one with --bind thing=thermos"
+    chosen, diags = parse_binds(["thing=mug"])
+    assert bind_roles(skill, world, db, chosen).roles == (("thing", "mug"),) and not diags
+    for bad, codes in (
+        (["thing=kettle"], ["bad-bind"]),
+        (["cup=mug"], ["bad-bind", "ambiguous-binding"]),
+    ):
+        chosen, _ = parse_binds(bad)
+        assert [d.code for d in bind_roles(skill, world, db, chosen).diagnostics] == codes
+    assert parse_binds(["thing"])[1][0].code == "bad-bind"
+    world, _ = load_world("drawer", db)
+    (d,) = bind_roles(skill, world, db).diagnostics
+    assert d.code == "unbound-role" and "drawer (drawer)" in d.hint
