@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -184,13 +185,17 @@ def cmd_convert(args) -> int:
 def cmd_tasks(args) -> int:
     import json
 
-    from sctc.objects import load_db, load_world
+    from sctc.objects import load_world
+    from sctc.objects.db import load_db_checked
     from sctc.tasks import available_tasks
 
-    db = load_db()
-    world, diags = load_world(args.scene, db)
+    db, diags = load_db_checked()
+    world, wdiags = load_world(args.scene, db)
+    diags += wdiags
     if world is None or any(d.is_error for d in diags):
-        _print_diags(diags, {}, "text")
+        from sctc.diagnostics import read_sources
+
+        _print_diags(diags, read_sources(diags), "text")
         return 1
     tasks = available_tasks(world, db)
     if args.format == "json":
@@ -252,6 +257,25 @@ def cmd_viz(args) -> int:
     return 0
 
 
+def add_objects_option(c) -> None:
+    """``--objects DIR``: a folder of object class files (``*.yaml``), for any command."""
+    c.add_argument(
+        "--objects",
+        action="append",
+        metavar="DIR",
+        help="add a folder of object class files (*.yaml) to the object database",
+    )
+
+
+def _use_objects(args) -> None:
+    """Put ``--objects`` folders on ``$SCTC_OBJECTS``, where every loader of classes (and
+    the study's worker processes) finds them."""
+    dirs = [str(Path(d).resolve()) for d in getattr(args, "objects", None) or ()]
+    if dirs:
+        old = os.environ.get("SCTC_OBJECTS", "")
+        os.environ["SCTC_OBJECTS"] = os.pathsep.join(dirs + ([old] if old else []))
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="sctc", description="Shared Control Template compiler")
     p.add_argument("--version", action="version", version=f"sctc {__version__}")
@@ -267,6 +291,7 @@ def build_parser() -> argparse.ArgumentParser:
             metavar="DIR",
             help="add a folder to the skill search path (imports)",
         )
+        add_objects_option(c)
         return c
 
     c = files_cmd("compile", "check a skill and compile it (with -o, write an artifact)")
@@ -302,6 +327,7 @@ def build_parser() -> argparse.ArgumentParser:
     c = sub.add_parser("tasks", help="list the skills that apply to a world's objects")
     c.add_argument("scene", metavar="WORLD", help="a world file, or kitchen, drawer, door")
     c.add_argument("--format", choices=("text", "json"), default="text")
+    add_objects_option(c)
     c.set_defaults(fn=cmd_tasks)
 
     c = sub.add_parser("viz", help="draw a skill's phases and transitions")
@@ -338,6 +364,7 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "fn", None):
         parser.print_help()
         return 2
+    _use_objects(args)
     try:
         return int(args.fn(args) or 0)
     except ImportError as e:

@@ -37,13 +37,20 @@ def cmd_bench(args) -> int:
 # ------------------------------------------------------------------------------ run
 
 
-def _task_for(skill: str, task_name: str | None):
-    """The task a skill file runs as: `--task`, else the bundled task of the same name."""
+def _task_for(
+    skill: str,
+    task_name: str | None,
+    world: str | None = None,
+    binds: list[str] | None = None,
+):
+    """The task a skill file runs as: `--task`, else the bundled task of the same name, else
+    (with `--world`) the skill in that world, its roles bound by class (`--bind`)."""
     import dataclasses
 
     from sctc.episode import TASKS, EpisodeError
 
     path = Path(skill)
+    res = None
     if path.suffix in (".sct", ".yaml", ".yml", ".sctc") and not path.exists():
         raise EpisodeError(f"cannot read {path}: no such file")
     if path.suffix in (".sct", ".yaml", ".yml"):
@@ -56,7 +63,7 @@ def _task_for(skill: str, task_name: str | None):
                 f"{path} does not compile:\n" + render_text(res.diagnostics, res.sources)
             )
     if task_name is None:
-        if path.suffix in (".sct", ".yaml", ".yml"):
+        if res is not None:
             task_name = res.skill.name
         elif path.suffix == ".sctc" or path.is_dir():
             from sctc import artifact
@@ -64,14 +71,57 @@ def _task_for(skill: str, task_name: str | None):
             task_name = str(artifact.read_manifest(path).get("name", path.stem))
         else:
             task_name = skill
+        if task_name not in TASKS and res is not None and (world or binds):
+            return _world_task(res.skill, path, world, binds or [])
     if task_name not in TASKS:
         raise EpisodeError(
-            f"no task runs skill `{task_name}`; name one with --task ({', '.join(sorted(TASKS))})"
+            f"no task runs skill `{task_name}`: run it in a world with --world FILE (its "
+            "roles are bound by class), or name a task with --task "
+            f"({', '.join(sorted(TASKS))})"
         )
     task = TASKS[task_name]
     if path.exists():
         task = dataclasses.replace(task, skill=path.resolve())
     return task
+
+
+def _world_task(skill, path: Path, world: str | None, binds: list[str]):
+    """Any skill in any world: its roles bound to the world's objects by class; success is
+    the skill's `success` phase. Problems are located diagnostics."""
+    from sctc.diagnostics import has_errors, read_sources, render_text, sort_key
+    from sctc.episode import EpisodeError
+    from sctc.episode.tasks import task_for_world
+    from sctc.objects.binding import bind_roles, parse_binds
+    from sctc.objects.db import load_db_checked
+    from sctc.objects.world import load_world
+
+    if world is None:
+        raise EpisodeError(f"skill `{skill.name}` needs a world to run in: add --world FILE")
+    db, diags = load_db_checked()
+    wfile, wd = load_world(world, db)
+    diags += wd
+    chosen, bd = parse_binds(binds)
+    diags += bd
+    if wfile is not None and not has_errors(diags):
+        if wfile.scene is None:
+            from sctc.diagnostics import error
+            from sctc.ir import Span
+
+            diags.append(
+                error(
+                    "no-scene",
+                    "the world names no scene to run in",
+                    Span(wfile.path, 1, 1),
+                    "add `scene: kitchen` (or drawer, door, edan)",
+                )
+            )
+        else:
+            binding = bind_roles(skill, wfile, db, chosen)
+            diags += list(binding.diagnostics)
+    if wfile is None or has_errors(diags):
+        text = render_text(sorted(diags, key=sort_key), read_sources(diags)).rstrip()
+        raise EpisodeError(f"`{skill.name}` cannot run in {world}:\n{text}")
+    return task_for_world(skill, path, wfile.path, wfile.scene, binding.roles)
 
 
 def _live(progress_every: float = 0.5):
@@ -126,8 +176,9 @@ def _run(
             world=world,
             pose_error=pose_error,
         )
-    except (EpisodeError, ValueError, ImportError, OSError) as exc:
-        print(f"\nsctc run: {exc}", file=sys.stderr)
+    except (EpisodeError, ValueError, ImportError, OSError, KeyError) as exc:
+        msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
+        print(f"\nsctc run: {msg}", file=sys.stderr)
         return 1
     if sys.stderr.isatty():
         sys.stderr.write("\n")
@@ -184,7 +235,7 @@ def cmd_run(args) -> int:
     from sctc.episode import EpisodeError
 
     try:
-        task = _task_for(args.skill, args.task)
+        task = _task_for(args.skill, args.task, args.world, args.bind)
     except (EpisodeError, OSError, ValueError) as exc:
         print(f"sctc run: {exc}", file=sys.stderr)
         return 1
@@ -259,11 +310,24 @@ def _pose_error(args) -> tuple[float, float]:
     return (args.pose_error[0] / 100.0, math.radians(args.pose_error[1]))
 
 
+def _objects_option(c) -> None:
+    from sctc.cli import add_objects_option
+
+    add_objects_option(c)
+
+
 def register(sub) -> None:
     c = sub.add_parser("run", help="run a skill on the simulated EDAN with a user")
     c.add_argument("skill", metavar="SKILL", help=".sct, .yaml or .sctc (or a task name)")
     c.add_argument("--task", help="the task (scene, objects, success) to run the skill as")
     c.add_argument("--world", metavar="FILE", help="a world file placing the scene's objects")
+    c.add_argument(
+        "--bind",
+        action="append",
+        metavar="ROLE=INSTANCE",
+        help="bind a skill parameter to a world object (when its class fits several)",
+    )
+    _objects_option(c)
     c.add_argument(
         "--user",
         default="spacemouse",

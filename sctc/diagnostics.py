@@ -91,6 +91,19 @@ def render_text(diags: Sequence[Diagnostic], sources: dict[str, str] | None = No
     return "\n".join(out)
 
 
+def read_sources(diags: Iterable[Diagnostic]) -> dict[str, str]:
+    """The text of each file the diagnostics point into, for their caret lines."""
+    out: dict[str, str] = {}
+    for d in diags:
+        if d.span is not None and d.span.path and d.span.path not in out:
+            try:
+                with open(d.span.path, encoding="utf-8") as f:
+                    out[d.span.path] = f.read()
+            except (OSError, UnicodeDecodeError):
+                pass
+    return out
+
+
 def render_json(diags: Sequence[Diagnostic]) -> str:
     items = []
     for d in diags:

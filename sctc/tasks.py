@@ -33,11 +33,25 @@ def bundled_skills(root: Path | None = None) -> list[Path]:
     out = []
     for p in sorted(root.rglob("*")):
         parts = p.relative_to(root).parts
-        # libraries hold blocks; the paper's listings are references, not tasks
-        if p.suffix not in (".sct", ".yaml", ".yml") or "lib" in parts or "paper" in parts:
+        # libraries hold blocks; the paper's listings are references, not tasks; a user's
+        # root also holds object classes and worlds
+        skip = ("lib", "paper", "objects", "worlds")
+        if p.suffix not in (".sct", ".yaml", ".yml") or any(d in parts for d in skip):
             continue
         out.append(p)
     return out
+
+
+def search_path_skills() -> list[Path]:
+    """The skills of every folder on the search path (``$SCTC_PATH``), then the bundled."""
+    from sctc.analyze.program import search_path
+
+    seen: list[Path] = []
+    for root in search_path():
+        for p in bundled_skills(root):
+            if p.resolve() not in seen:
+                seen.append(p.resolve())
+    return seen
 
 
 def bindings(skill: ir.Skill, world: World, db: ObjectDB) -> list[Task]:
@@ -58,8 +72,10 @@ def bindings(skill: ir.Skill, world: World, db: ObjectDB) -> list[Task]:
 def available_tasks(
     world: World, db: ObjectDB, skill_files: list[Path] | None = None
 ) -> list[Task]:
+    """The tasks of ``world``: each skill (by default every skill on the search path) with
+    each way its parameters bind to distinct instances."""
     out = []
-    for path in skill_files if skill_files is not None else bundled_skills():
+    for path in skill_files if skill_files is not None else search_path_skills():
         res = check_file(path, db, run_lint=False)
         if res.skill is None:
             continue

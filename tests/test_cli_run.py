@@ -73,3 +73,69 @@ def test_run_rejects_bad_arguments(tmp_path):
     )
     assert r.returncode == 1 and "unknown user 'nobody'" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+NEW_SKILL = """\
+import "lib/motion.sct"
+
+# A new skill, no bundled task: reach towards a container of the world, press to finish.
+skill reach_container(cup: container)
+  interface: x1, x2, x3, trigger
+
+  phase reach initial
+    use translate()
+    hand ready
+    -> done success when trigger and distance(ee, cup.opening) < 40 cm
+"""
+
+
+def _sctc(*args, cwd=None):
+    return subprocess.run(
+        [sys.executable, "-m", "sctc.cli", *args],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        cwd=cwd,
+    )
+
+
+def test_any_skill_runs_in_a_world_with_its_roles_bound_by_class(tmp_path):
+    skill = tmp_path / "reach.sct"
+    skill.write_text(NEW_SKILL)
+    # forward for 3 s (the arm reaches towards the table), then a trigger press
+    rows = ["time,x1,x2,x3,trigger"]
+    rows += [f"{k / 100:.2f},0.3,0,0,{1 if 300 <= k < 330 else 0}" for k in range(600)]
+    inputs = tmp_path / "inputs.csv"
+    inputs.write_text("\n".join(rows) + "\n")
+    r = _sctc("run", str(skill), "--world", "kitchen", "--user", f"replay:{inputs}")
+    assert r.returncode == 1
+    assert f"{skill}:4:23: error: parameter `cup` (a `container`) could be any of" in r.stderr
+    assert "--bind cup=thermos" in r.stderr  # the thermos and the mug both are containers
+    out = tmp_path / "run"
+    r = _sctc("run", str(skill), "--world", "kitchen", "--bind", "cup=mug",
+              "--user", f"replay:{inputs}", "--out", str(out))  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["task"] == "reach_container" and m["success"] and m["reason"] == "success"
+    assert 3.0 <= m["completion_time_s"] <= 3.4  # the press, not a timeout
+    r = _sctc("run", str(skill), "--world", "kitchen", "--bind", "cup=mug", "--user", "semg")
+    assert r.returncode == 1 and "replay:FILE" in r.stderr  # no simulated user knows it yet
+    r = _sctc("run", str(skill), "--user", "semg")
+    assert r.returncode == 1 and "--world FILE" in r.stderr
+
+
+def test_a_user_class_from_objects_dir_reaches_the_run(tmp_path):
+    objects = tmp_path / "my_objects"
+    objects.mkdir()
+    (objects / "cups.yaml").write_text("beaker: {is: mug, properties: {rim: 9 cm}}\n")
+    world = tmp_path / "w.yaml"
+    world.write_text("scene: kitchen\nobjects:\n  mug: {class: beaker, xyz: [0.85, -0.05, 0.72]}\n")
+    skill = tmp_path / "reach.sct"
+    skill.write_text(NEW_SKILL.replace("cup: container", "cup: beaker"))
+    r = _sctc("tasks", str(world))
+    assert r.returncode == 1 and "unknown class `beaker`" in r.stderr
+    r = _sctc("lint", "--fast", "--objects", str(objects), str(skill))
+    assert r.returncode == 0, r.stderr
+    r = _sctc("run", str(skill), "--objects", str(objects), "--world", str(world),
+              "--user", "replay:/nonexistent.csv")  # fmt: skip
+    assert r.returncode == 1 and "nonexistent.csv" in r.stderr, r.stderr  # it got that far

@@ -21,7 +21,7 @@ from sctc import artifact
 from sctc.codegen import compile_skill
 from sctc.codegen.compile import CompiledSkill
 from sctc.control.whole_body import BaseCommand
-from sctc.diagnostics import has_errors, render_text, sort_key
+from sctc.diagnostics import has_errors, read_sources, render_text, sort_key
 from sctc.episode.manual import MODES, ManualConfig, ManualControl
 from sctc.episode.mapping import phase_mapping
 from sctc.episode.observation import Command, Observation, User
@@ -109,18 +109,6 @@ def load_skill(task: TaskSpec, world: WorldFile, db: ObjectDB) -> CompiledSkill:
     return compile_skill(res.skill)
 
 
-def _sources(diags) -> dict[str, str]:
-    """The text of each file the diagnostics point into (for their caret lines)."""
-    out = {}
-    for d in diags:
-        if d.span is not None and d.span.path not in out:
-            try:
-                out[d.span.path] = Path(d.span.path).read_text(encoding="utf-8")
-            except (OSError, UnicodeDecodeError):
-                pass
-    return out
-
-
 def _placements(world: WorldFile) -> dict[str, np.ndarray]:
     out = {i.name: pose_matrix(i.pose) for i in world.instances}
     out["wheelchair"] = pose_matrix(world.wheelchair)
@@ -167,7 +155,7 @@ class Episode:
         if wfile is None or has_errors(diags):
             raise EpisodeError(
                 f"world {world or task.world!r} does not load:\n"
-                + render_text(sorted(diags, key=sort_key), _sources(diags)).rstrip()
+                + render_text(sorted(diags, key=sort_key), read_sources(diags)).rstrip()
             )
         missing = [i for _, i in task.binding if i not in {x.name for x in wfile.instances}]
         if missing:
@@ -363,6 +351,9 @@ class Episode:
                 if r.terminal is not None and self.terminal is None:
                     self.terminal = r.terminal
                     rec.event(t, "terminal", self.phase, r.terminal)
+                    on_terminal = getattr(self.crit, "on_terminal", None)
+                    if on_terminal is not None:  # a task whose success is the skill's own
+                        on_terminal(r.terminal)
                     if r.terminal == "abort":
                         self.stop("abort")
                         return

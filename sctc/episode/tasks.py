@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
+from sctc import ir
 from sctc.episode.liquid import Container, LiquidGauge
 
 if TYPE_CHECKING:
@@ -107,6 +108,26 @@ class DoorPassed:
         return self._opened and self.passage(sim) >= self.clearance
 
 
+@dataclass
+class SkillSucceeded:
+    """The skill reached a ``success`` phase (the episode reports it through
+    :meth:`on_terminal`). A task with no outcome checked in simulation uses this alone."""
+
+    reached: bool = False
+
+    def bind(self, sim: Simulation) -> None:
+        self.reached = False
+
+    def on_terminal(self, kind: str) -> None:
+        self.reached = self.reached or kind == "success"
+
+    def progress(self, sim: Simulation) -> float:
+        return 1.0 if self.reached else 0.0
+
+    def done(self, sim: Simulation) -> bool:
+        return self.reached
+
+
 @dataclass(frozen=True)
 class TaskSpec:
     """One task of the study.
@@ -191,3 +212,28 @@ def default_tasks() -> dict[str, TaskSpec]:
 
 
 TASKS: dict[str, TaskSpec] = default_tasks()
+
+
+def task_for_world(
+    skill: ir.Skill,
+    path: str | Path,
+    world_path: str,
+    scene: str,
+    binding: tuple[tuple[str, str], ...],
+    timeout_s: float = 120.0,
+) -> TaskSpec:
+    """A task for any skill in any world: its roles bound (``sctc.objects.binding``), its
+    success the skill's own ``success`` phase. An ``in hand`` role starts held: the hand
+    grasps that instance through contact before the episode starts."""
+    held = tuple(p.name for p in skill.parameters if p.in_hand)
+    return TaskSpec(
+        name=skill.name,
+        skill=Path(path).resolve(),
+        scene=scene,
+        world=world_path,
+        binding=binding,
+        criterion=SkillSucceeded(),
+        timeout_s=timeout_s,
+        start="in_hand" if held else "home",
+        in_hand=held[:1],
+    )

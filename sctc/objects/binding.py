@@ -108,7 +108,7 @@ def bind_roles(
                 error(
                     "unbound-role",
                     f"no object of the world is a `{p.cls}` for parameter `{p.name}`",
-                    where,
+                    p.span or where,
                     f"the world's objects: {have}",
                 )
             )
@@ -118,8 +118,8 @@ def bind_roles(
             diags.append(
                 error(
                     "ambiguous-binding",
-                    f"parameter `{p.name}` (a `{p.cls}`) could be any of: {cands}",
-                    where,
+                    f"parameter `{p.name}` (a `{p.cls}`) could be any of: {cands} in {world.path}",
+                    p.span or where,
                     f"choose one with --bind {p.name}={fits[0].name}",
                 )
             )

@@ -1,7 +1,8 @@
 """Object classes with named frames and typed properties, and single inheritance.
 
 Classes come from YAML files: the bundled ``models/objects/*.yaml``, then the ``objects/``
-folder of each ``$SCTC_PATH`` root, then each folder named with ``--objects DIR``. A class
+folder of each ``$SCTC_PATH`` root, then each folder named with ``--objects DIR`` (which
+sets ``$SCTC_OBJECTS``). A class
 is defined once; a user class may derive from a bundled one (``is: container``).
 
 A property is a number with its unit, written ``65 cm``, ``80 deg`` or ``0.9 kg`` (a bare
@@ -347,10 +348,13 @@ def parse_db(data: object, source: str = "<db>") -> ObjectDB:
 
 # ---------------------------------------------------------------------- files
 def class_dirs(extra: tuple[str, ...] = ()) -> tuple[Path, ...]:
-    """Folders of class files, in load order: bundled, ``$SCTC_PATH``'s ``objects/``, extra."""
+    """Folders of class files, in load order: bundled, ``$SCTC_PATH``'s ``objects/``, the
+    folders of ``$SCTC_OBJECTS`` (``--objects DIR``), then ``extra``."""
     dirs = [models_dir() / "objects"]
     env = os.environ.get("SCTC_PATH", "")
     dirs += [Path(p) / "objects" for p in env.split(os.pathsep) if p]
+    objs = os.environ.get("SCTC_OBJECTS", "")  # what `--objects DIR` sets
+    dirs += [Path(p) for p in objs.split(os.pathsep) if p]
     dirs += [Path(p) for p in extra]
     out: list[Path] = []
     for d in dirs:

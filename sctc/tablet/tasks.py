@@ -1,9 +1,10 @@
 """The tablet's task list: the skills that apply to the world's objects, each ready to run.
 
-A task is a bundled skill bound to world instances (:func:`sctc.tasks.available_tasks`, from
-the object database and its class inheritance). The study's tasks (pour water, open drawer,
-open door) keep their own start condition and success criterion; any other skill starts at
-EDAN's home posture and ends when its FSM reaches a terminal phase.
+A task is a skill of the search path bound to world instances
+(:func:`sctc.tasks.available_tasks`, from the object database and its class inheritance).
+The study's tasks (pour water, open drawer, open door) keep their own start condition and
+success criterion; any other skill starts at EDAN's home posture and succeeds when its FSM
+reaches a success phase.
 """
 
 from __future__ import annotations
@@ -12,23 +13,10 @@ from dataclasses import replace
 from pathlib import Path
 from typing import NamedTuple
 
-from sctc.episode.tasks import TaskSpec, default_tasks
+from sctc.episode.tasks import SkillSucceeded, TaskSpec, default_tasks
 from sctc.objects.db import ObjectDB
 from sctc.objects.world import World
 from sctc.tasks import Task, available_tasks
-
-
-class SkillFinished:
-    """No measurement in simulation: the episode ends on the skill's own terminal phase."""
-
-    def bind(self, sim) -> None:
-        pass
-
-    def progress(self, sim) -> float:
-        return 0.0
-
-    def done(self, sim) -> bool:
-        return False
 
 
 class TaskEntry(NamedTuple):
@@ -58,13 +46,13 @@ def _spec(task: Task, world: World) -> TaskSpec:
         scene=world.scene or "",
         world=world.path,
         binding=task.binding,
-        criterion=SkillFinished(),
+        criterion=SkillSucceeded(),
         timeout_s=300.0,
     )
 
 
 def task_entries(world: World, db: ObjectDB) -> list[TaskEntry]:
-    """Every task of the bundled skills on ``world``'s instances, study tasks first."""
+    """Every task of the search path's skills on ``world``'s instances, study tasks first."""
     out = []
     for t in available_tasks(world, db):
         args = ", ".join(f"{r}={i}" for r, i in t.binding)

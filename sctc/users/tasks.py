@@ -19,5 +19,6 @@ def make_intent(task: str) -> TaskIntent:
         return INTENTS[task]()
     except KeyError:
         raise KeyError(
-            f"simulated users know no task {task!r}: use one of {sorted(INTENTS)}"
+            f"simulated users know no task {task!r}, only {', '.join(sorted(INTENTS))}; "
+            "drive another skill with --user replay:FILE (a recorded input CSV) or a device"
         ) from None
