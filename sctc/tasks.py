@@ -34,8 +34,8 @@ def bundled_skills(root: Path | None = None) -> list[Path]:
     for p in sorted(root.rglob("*")):
         parts = p.relative_to(root).parts
         # libraries hold blocks; the paper's listings are references, not tasks; a user's
-        # root also holds object classes and worlds
-        skip = ("lib", "paper", "objects", "worlds")
+        # root also holds object classes, worlds and task files
+        skip = ("lib", "paper", "objects", "worlds", "tasks")
         if p.suffix not in (".sct", ".yaml", ".yml") or any(d in parts for d in skip):
             continue
         out.append(p)

@@ -16,7 +16,8 @@ object:
 
 container:
   is: object
-  doc: Holds liquid; has an opening.
+  doc: Holds liquid; has an opening. A liquid outcome counts what lies within its
+    inner_radius and up to 2 cm above its height.
   frames:
     opening: {xyz: [0, 0, 0.10]}
     grasp: {xyz: [0, 0, 0.05]}
@@ -27,7 +28,7 @@ container:
 bottle:
   is: container
   doc: A container with a narrow opening, grasped around its body and tilted to pour.
-  properties: {height: 25 cm, radius: 4 cm, mass: 0.8 kg}
+  properties: {height: 25 cm, radius: 4 cm, inner_radius: 3.4 cm, mass: 0.8 kg}
   frames:
     opening: {xyz: [0, 0, 0.25]}
     tip: {xyz: [0.037, 0, 0.25]}
@@ -36,7 +37,7 @@ bottle:
 thermos:
   is: bottle
   doc: The pilot study's thermos, full of water (sites of models/scenes/kitchen.xml).
-  properties: {height: 25 cm, radius: 4 cm, mass: 0.9 kg}
+  properties: {height: 25 cm, radius: 4 cm, inner_radius: 3.4 cm, mass: 0.9 kg}
   frames:
     opening: {xyz: [0, 0, 0.25]}
     tip: {xyz: [0.037, 0, 0.22]}  # the spout, opposite the palm: it pours over it
@@ -45,7 +46,7 @@ thermos:
 mug:
   is: container
   doc: An open cup, the pouring target (sites of models/scenes/kitchen.xml).
-  properties: {height: 10 cm, radius: 4 cm, mass: 0.3 kg}
+  properties: {height: 10 cm, radius: 4 cm, inner_radius: 3.5 cm, mass: 0.3 kg}
   frames:
     opening: {xyz: [0, 0, 0.10]}
     grasp: {xyz: [-0.045, 0, 0.05], rpy: [-1.5707963, 0, -1.5707963]}

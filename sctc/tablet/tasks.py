@@ -13,7 +13,8 @@ from dataclasses import replace
 from pathlib import Path
 from typing import NamedTuple
 
-from sctc.episode.tasks import SkillSucceeded, TaskSpec, default_tasks
+from sctc.episode.outcomes import Outcomes, SkillSuccess
+from sctc.episode.tasks import TaskSpec, default_tasks
 from sctc.objects.db import ObjectDB
 from sctc.objects.world import World
 from sctc.tasks import Task, available_tasks
@@ -46,7 +47,7 @@ def _spec(task: Task, world: World) -> TaskSpec:
         scene=world.scene or "",
         world=world.path,
         binding=task.binding,
-        criterion=SkillSucceeded(),
+        criterion=Outcomes((SkillSuccess(),)),
         timeout_s=300.0,
     )
 

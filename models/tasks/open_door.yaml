@@ -1,0 +1,15 @@
+# Open the door and go through (the paper's Fig. 5 and 8): the hand starts before the
+# handle; done when the door has stood open (1 rad) and the chair's rear end, 55 cm behind
+# its centre, is 10 cm past the doorway's plane.
+skill: open_door.sct
+world: door
+bind: {door: door, doorway: doorway}
+start: {before: door, back: 20 cm}
+# what a camera sees: the handle and the frame's hinge at the arm's height (a 5 deg error
+# about a floor-level site would move the perceived handle by 10 cm)
+tracked: {door: handle, doorway: hinge}
+timeout: 150 s
+safety_force: 60 N  # manual control's threshold; shared control uses the skill's
+outcomes:
+  - joint: {role: door, joint: hinge, at_least: 1 rad, ever: true}
+  - offset: {of: wheelchair.origin, from: doorway.origin, along: x, at_least: 65 cm}

@@ -1,0 +1,11 @@
+# Open drawer (the paper's Fig. 6): the hand starts before the handle; done when the drawer
+# has opened by 20 cm.
+skill: open_drawer.sct
+world: drawer
+bind: {drawer: drawer}
+start: {before: drawer, back: 15 cm}
+tracked: {drawer: handle}  # the frame perception sees
+timeout: 90 s
+safety_force: 60 N  # manual control's threshold; shared control uses the skill's
+outcomes:
+  - joint: {role: drawer, joint: slide, at_least: 20 cm}

@@ -1,0 +1,10 @@
+# Pour water (the paper's Fig. 1 and Table I): the thermos starts in the hand, grasped
+# through contact; done when 80 % of its liquid is in the mug and none is in flight.
+skill: pour_water.sct
+world: kitchen
+bind: {grasped: thermos, target: mug}
+start: {in_hand: grasped}
+timeout: 90 s
+safety_force: 25 N  # manual control's threshold; shared control uses the skill's
+outcomes:
+  - liquid: {from: grasped, into: target, at_least: 0.8}

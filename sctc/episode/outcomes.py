@@ -1,0 +1,186 @@
+"""Outcomes declared in a task file, measured on the simulation's ground truth.
+
+A task succeeds when all of its outcomes hold at once (an ``ever`` outcome once it has held):
+
+* ``skill: success``: the skill reached a ``success`` phase;
+* ``liquid: {from: ROLE, into: ROLE, at_least: F}``: at least the fraction F of the liquid of
+  ``from`` lies in ``into``, and less than 1 - F is anywhere else (the containers' inner
+  radius and height are their classes' ``inner_radius`` and ``height``);
+* ``joint: {role: ROLE, joint: NAME, at_least: Q[, ever: true]}``: the MJCF joint
+  ``<instance>_<NAME>`` of the role's object is open by at least Q (``20 cm``, ``1 rad``);
+* ``offset: {of: FRAME, from: FRAME, along: x|y|z, at_least: D}``: the origin of ``of`` is D
+  past ``from`` along that axis of ``from`` (``wheelchair.origin`` past ``doorway.origin``);
+  frames are ``role.frame`` or ``wheelchair.origin``.
+
+Each outcome also reports a progress in [0, 1], for the live display.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from sctc.episode.liquid import Container, LiquidGauge
+
+if TYPE_CHECKING:
+    from sctc.sim import Simulation
+
+AXES = {"x": 0, "y": 1, "z": 2}
+
+
+@dataclass
+class SkillSuccess:
+    """The skill reached a ``success`` phase (the episode calls :meth:`on_terminal`)."""
+
+    reached: bool = False
+    ever: bool = True
+
+    def bind(self, sim: Simulation) -> None:
+        self.reached = False
+
+    def on_terminal(self, kind: str) -> None:
+        self.reached = self.reached or kind == "success"
+
+    def value(self, sim: Simulation) -> float:
+        return 1.0 if self.reached else 0.0
+
+    def progress(self, sim: Simulation) -> float:
+        return self.value(sim)
+
+    def holds(self, sim: Simulation) -> bool:
+        return self.reached
+
+
+@dataclass
+class LiquidIn:
+    """A fraction of the source's liquid in the target, and little of it anywhere else."""
+
+    source: Container
+    target: Container
+    fraction: float = 0.8
+    ever: bool = False
+    gauge: LiquidGauge | None = field(default=None, repr=False)
+
+    def bind(self, sim: Simulation) -> None:
+        self.gauge = LiquidGauge(sim.model, self.source, self.target)
+
+    def measure(self, sim: Simulation) -> dict[str, float]:
+        assert self.gauge is not None, "call bind(sim) first"
+        return self.gauge.measure(sim.data)
+
+    def value(self, sim: Simulation) -> float:
+        return self.measure(sim)["in_target"]
+
+    def progress(self, sim: Simulation) -> float:
+        return min(1.0, self.value(sim) / self.fraction)
+
+    def holds(self, sim: Simulation) -> bool:
+        m = self.measure(sim)
+        # poured, and nothing left in flight (all of it in the target or still in the source)
+        return m["in_target"] >= self.fraction and m["spilled"] < 1.0 - self.fraction
+
+
+@dataclass
+class JointOpen:
+    """The joint ``joint`` (MJCF name) is at least ``at_least`` [m or rad]."""
+
+    joint: str
+    at_least: float
+    ever: bool = False
+    _adr: int = -1
+
+    def bind(self, sim: Simulation) -> None:
+        try:
+            self._adr = int(sim.model.joint(self.joint).qposadr[0])
+        except KeyError:
+            raise ValueError(f"the scene has no joint `{self.joint}`") from None
+
+    def value(self, sim: Simulation) -> float:
+        return float(sim.data.qpos[self._adr])
+
+    def progress(self, sim: Simulation) -> float:
+        return float(np.clip(self.value(sim) / self.at_least, 0.0, 1.0))
+
+    def holds(self, sim: Simulation) -> bool:
+        return self.value(sim) >= self.at_least
+
+
+@dataclass
+class OffsetPast:
+    """Site ``of``'s origin is ``at_least`` [m] past site ``ref`` along ``ref``'s axis."""
+
+    of: str
+    ref: str
+    axis: str
+    at_least: float
+    ever: bool = False
+    scale: float = 1.5  # [m] progress: 0 this far short of the goal, 1 at it
+
+    def bind(self, sim: Simulation) -> None:
+        frames = sim.frames()
+        for site in (self.of, self.ref):
+            if site not in frames:
+                raise ValueError(f"the scene has no frame `{site}`")
+
+    def value(self, sim: Simulation) -> float:
+        f = sim.frames()
+        H, p = f[self.ref], f[self.of][:3, 3]
+        return float((p - H[:3, 3]) @ H[:3, AXES[self.axis]])
+
+    def progress(self, sim: Simulation) -> float:
+        return float(np.clip(1.0 + (self.value(sim) - self.at_least) / self.scale, 0.0, 1.0))
+
+    def holds(self, sim: Simulation) -> bool:
+        return self.value(sim) >= self.at_least
+
+
+Outcome = SkillSuccess | LiquidIn | JointOpen | OffsetPast
+
+
+@dataclass
+class Outcomes:
+    """All outcomes hold (an ``ever`` one once it held): the task's success criterion."""
+
+    items: tuple[Outcome, ...]
+    _held: list[bool] = field(default_factory=list)
+
+    def bind(self, sim: Simulation) -> None:
+        for o in self.items:
+            o.bind(sim)
+        self._held = [False] * len(self.items)
+
+    def on_terminal(self, kind: str) -> None:
+        for o in self.items:
+            if isinstance(o, SkillSuccess):
+                o.on_terminal(kind)
+
+    def _update(self, sim: Simulation) -> list[bool]:
+        now = [o.holds(sim) for o in self.items]
+        self._held = [h or (n and o.ever) for h, n, o in zip(self._held, now, self.items)]
+        return [n or h for n, h in zip(now, self._held)]
+
+    def progress(self, sim: Simulation) -> float:
+        ok = self._update(sim)
+        if not self.items:
+            return 0.0
+        return float(np.mean([1.0 if k else o.progress(sim) for k, o in zip(ok, self.items)]))
+
+    def done(self, sim: Simulation) -> bool:
+        return bool(self.items) and all(self._update(sim))
+
+    @property
+    def liquid(self) -> LiquidIn | None:
+        return next((o for o in self.items if isinstance(o, LiquidIn)), None)
+
+    def measure(self, sim: Simulation) -> dict[str, float]:
+        """The liquid's fractions (the first liquid outcome), for the episode's metrics."""
+        lq = self.liquid
+        if lq is None:
+            return {"in_target": math.nan, "in_source": math.nan, "spilled": math.nan}
+        return lq.measure(sim)
+
+    def values(self, sim: Simulation) -> list[float]:
+        return [o.value(sim) for o in self.items]

@@ -1,0 +1,334 @@
+"""Task files: a skill, the world it runs in, how an episode starts and what counts as done.
+
+The bundled tasks are ``models/tasks/*.yaml``; a ``tasks/`` folder in a ``$SCTC_PATH`` root
+adds more. A task file (every problem a located diagnostic)::
+
+    skill: open_drawer.sct          # next to the task file, else in the bundled skills/
+    world: drawer                   # a world file or a bundled world's name
+    bind: {drawer: drawer}          # role -> instance; else bound by class
+    start: {before: drawer, back: 15 cm}   # or {in_hand: ROLE}, or home
+    tracked: {drawer: handle}       # the frame perception sees of each role's object
+    timeout: 90 s
+    safety_force: 60 N              # manual control's threshold (shared uses the skill's)
+    outcomes:                       # sctc.episode.outcomes
+      - joint: {role: drawer, joint: slide, at_least: 20 cm}
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from sctc.analyze import units as U
+from sctc.diagnostics import Diagnostic, did_you_mean, error
+from sctc.episode.liquid import Container
+from sctc.episode.outcomes import JointOpen, LiquidIn, OffsetPast, Outcome, Outcomes, SkillSuccess
+from sctc.episode.tasks import TaskSpec
+from sctc.ir import Span
+from sctc.located_yaml import LV, YamlError, load_located
+from sctc.objects.db import ObjectDB, load_db_checked, parse_quantity
+from sctc.objects.world import World, load_world
+from sctc.paths import models_dir, skills_dir
+
+TASK_KEYS = ("skill", "world", "bind", "start", "tracked", "timeout", "safety_force", "outcomes")
+OUTCOME_KINDS = ("skill", "liquid", "joint", "offset")
+
+
+class TaskFileError(ValueError):
+    """A task file does not load; ``diagnostics`` say where and why."""
+
+    def __init__(self, diagnostics: list[Diagnostic]):
+        self.diagnostics = diagnostics
+        d = diagnostics[0]
+        where = f"{d.span.path}:{d.span.line}:{d.span.column}: " if d.span else ""
+        super().__init__(where + d.message)
+
+
+@dataclass
+class _Ctx:
+    path: str
+    world: World
+    db: ObjectDB
+    binding: dict[str, str]
+    diags: list[Diagnostic]
+
+    def err(self, code: str, msg: str, span: Span | None, hint: str | None = None) -> None:
+        self.diags.append(error(code, msg, span or Span(self.path, 1, 1), hint))
+
+    def instance(self, role: str, span: Span) -> str | None:
+        if role in self.binding:
+            return self.binding[role]
+        hint = did_you_mean(role, self.binding) or f"roles: {', '.join(self.binding)}"
+        self.err("task-role", f"`{role}` is not a bound role", span, hint)
+        return None
+
+    def quantity(self, v: LV | None, dim: U.Dim | tuple[U.Dim, ...], what: str) -> float | None:
+        if v is None:
+            self.err("task-format", f"{what} is missing", None)
+            return None
+        try:
+            value, d = parse_quantity(v.value)
+        except ValueError as exc:
+            self.err("task-value", f"{what}: {exc}", v.span)
+            return None
+        dims = (dim,) if isinstance(dim, U.Dim) else dim
+        if d not in dims:
+            want = " or ".join(U.describe(x) for x in dims)
+            self.err("task-value", f"{what} should be {want}, got {v.value!r}", v.span)
+            return None
+        return value
+
+    def site(self, v: LV | None, what: str) -> str | None:
+        """``role.frame`` or ``wheelchair.origin`` -> the scene's site name."""
+        if v is None or not isinstance(v.value, str) or "." not in v.value:
+            self.err("task-format", f"{what}: expected ROLE.FRAME", v.span if v else None)
+            return None
+        role, frame = v.value.split(".", 1)
+        if role in ("wheelchair", "ee"):
+            return f"{role}.{frame}"
+        inst = self.instance(role, v.span)
+        return f"{inst}.{frame}" if inst else None
+
+
+def _container(ctx: _Ctx, role_lv: LV | None, what: str) -> Container | None:
+    if role_lv is None:
+        ctx.err("task-format", f"{what} is missing", None)
+        return None
+    inst = ctx.instance(str(role_lv.value), role_lv.span)
+    if inst is None:
+        return None
+    cls = ctx.world.instance(inst).cls
+    props = ctx.db.properties(cls)
+    if "inner_radius" not in props or "height" not in props:
+        ctx.err("task-value", f"`{inst}` (a `{cls}`) holds no liquid", role_lv.span,
+                "its class needs the properties inner_radius and height")  # fmt: skip
+        return None
+    return Container(inst, props["inner_radius"].value, props["height"].value)
+
+
+def _outcome(ctx: _Ctx, item: LV) -> Outcome | None:
+    if not item.is_map or len(item.keys) != 1:
+        ctx.err("task-format", "an outcome is one of: " + ", ".join(OUTCOME_KINDS), item.span)
+        return None
+    ((kind, kspan),) = item.keys
+    body: LV = item.value[kind]  # type: ignore[index]
+    if kind not in OUTCOME_KINDS:
+        ctx.err("unknown-outcome", f"unknown outcome `{kind}`", kspan,
+                did_you_mean(kind, OUTCOME_KINDS) or f"use {', '.join(OUTCOME_KINDS)}")  # fmt: skip
+        return None
+    if kind == "skill":
+        if body.value != "success":
+            ctx.err("task-value", "the skill outcome is `skill: success`", body.span)
+            return None
+        return SkillSuccess()
+    if not body.is_map:
+        ctx.err("task-format", f"`{kind}` takes a mapping of its fields", body.span)
+        return None
+    allowed = {
+        "liquid": ("from", "into", "at_least"),
+        "joint": ("role", "joint", "at_least", "ever"),
+        "offset": ("of", "from", "along", "at_least", "ever"),
+    }[kind]
+    for k, ks in body.keys:
+        if k not in allowed:
+            ctx.err("task-format", f"{kind}: unknown field `{k}`", ks,
+                    did_you_mean(k, allowed) or f"its fields: {', '.join(allowed)}")  # fmt: skip
+    ever_lv = body.get("ever")
+    ever = bool(ever_lv.value) if ever_lv is not None else False
+    if kind == "liquid":
+        src = _container(ctx, body.get("from"), "liquid.from")
+        dst = _container(ctx, body.get("into"), "liquid.into")
+        f = ctx.quantity(body.get("at_least"), U.NONE, "liquid.at_least (a fraction)")
+        if src is None or dst is None or f is None:
+            return None
+        if not 0.0 < f <= 1.0:
+            ctx.err(
+                "task-value", "liquid.at_least is a fraction in (0, 1]", body.key_span("at_least")
+            )
+            return None
+        return LiquidIn(src, dst, f)
+    if kind == "joint":
+        role = body.get("role")
+        joint = body.get("joint")
+        q = ctx.quantity(body.get("at_least"), (U.LENGTH, U.ANGLE), "joint.at_least")
+        if role is None or joint is None:
+            ctx.err("task-format", "joint needs role and joint", body.span)
+            return None
+        inst = ctx.instance(str(role.value), role.span)
+        if inst is None or q is None:
+            return None
+        return JointOpen(f"{inst}_{joint.value}", q, ever)
+    of, ref = ctx.site(body.get("of"), "offset.of"), ctx.site(body.get("from"), "offset.from")
+    axis = body.get("along")
+    d = ctx.quantity(body.get("at_least"), U.LENGTH, "offset.at_least")
+    if axis is None or axis.value not in ("x", "y", "z"):
+        ctx.err("task-value", "offset.along is x, y or z", axis.span if axis else body.span)
+        return None
+    if of is None or ref is None or d is None:
+        return None
+    return OffsetPast(of, ref, str(axis.value), d, ever)
+
+
+def _skill_path(v: str, task_path: Path) -> Path:
+    p = Path(v)
+    if p.is_absolute():
+        return p
+    here = task_path.parent / p
+    return here if here.exists() else skills_dir() / p
+
+
+def parse_task(
+    text: str, path: str, db: ObjectDB | None = None
+) -> tuple[TaskSpec | None, list[Diagnostic]]:
+    """A task from the text of a task file; (None, diagnostics) when it has errors."""
+    diags: list[Diagnostic] = []
+    if db is None:
+        db, diags = load_db_checked()
+    try:
+        root = load_located(text, path)
+    except YamlError as e:
+        return None, [error(e.code, e.message, e.span, e.hint)]
+    if root is None or not root.is_map:
+        return None, [error("task-format", "a task file maps skill, world, outcomes, ...",
+                            Span(path, 1, 1))]  # fmt: skip
+    for k, ks in root.keys:
+        if k not in TASK_KEYS:
+            hint = did_you_mean(k, TASK_KEYS) or f"use {', '.join(TASK_KEYS)}"
+            diags.append(error("task-format", f"unknown key `{k}`", ks, hint))
+    sk, wv = root.get("skill"), root.get("world")
+    if sk is None or wv is None:
+        diags.append(error("task-format", "a task names its `skill` and its `world`",
+                           root.span))  # fmt: skip
+        return None, diags
+    skill = _skill_path(str(sk.value), Path(path))
+    world, wd = load_world(str(wv.value), db)
+    diags += wd
+    if world is None or world.scene is None:
+        if world is not None:
+            diags.append(error("task-format", "the task's world names no scene", wv.span))
+        return None, diags
+    bind: dict[str, str] = {}
+    bv = root.get("bind")
+    if bv is not None and bv.is_map:
+        names = {i.name for i in world.instances}
+        for role, rs in bv.keys:
+            inst = str(bv.value[role].value)  # type: ignore[index]
+            if inst not in names:
+                diags.append(error("task-role", f"bind.{role}: the world has no `{inst}`", rs,
+                                   did_you_mean(inst, names)))  # fmt: skip
+            bind[role] = inst
+    else:
+        from sctc.frontend import check_file
+        from sctc.objects.binding import bind_roles
+
+        res = check_file(skill, db, run_lint=False)
+        if res.skill is None:
+            diags.append(error("task-skill", f"the skill {skill} does not compile", sk.span))
+            return None, diags
+        b = bind_roles(res.skill, world, db)
+        diags += list(b.diagnostics)
+        bind = dict(b.roles)
+    ctx = _Ctx(path, world, db, bind, diags)
+    start, in_hand, back = "home", (), 0.15
+    st = root.get("start")
+    if st is not None and st.value not in (None, "home"):
+        if not st.is_map or len(st.keys) == 0:
+            ctx.err("task-format", "start is home, {in_hand: ROLE} or {before: ROLE}", st.span)
+        elif st.get("in_hand") is not None:
+            role = st.get("in_hand")
+            if ctx.instance(str(role.value), role.span):
+                start, in_hand = "in_hand", (str(role.value),)
+        elif st.get("before") is not None:
+            role = st.get("before")
+            if ctx.instance(str(role.value), role.span):
+                start = "before"
+                in_hand = ()
+                # start_before turns the hand towards the first bound role
+                if next(iter(bind), None) != str(role.value):
+                    ctx.err("task-value", "start.before must name the skill's first role",
+                            role.span)  # fmt: skip
+            b = st.get("back")
+            if b is not None:
+                back = ctx.quantity(b, U.LENGTH, "start.back") or back
+        else:
+            ctx.err("task-format", "start is home, {in_hand: ROLE} or {before: ROLE}", st.span)
+    tracked: tuple[tuple[str, str], ...] = ()
+    tv = root.get("tracked")
+    if tv is not None and tv.is_map:
+        for role, rs in tv.keys:
+            ctx.instance(role, rs)
+            tracked += ((role, str(tv.value[role].value)),)  # type: ignore[index]
+    tm = root.get("timeout")
+    timeout = ctx.quantity(tm, U.TIME, "timeout") if tm is not None else 120.0
+    sf = root.get("safety_force")
+    safety = ctx.quantity(sf, U.FORCE, "safety_force") if sf is not None else 40.0
+    items: list[Outcome] = []
+    ov = root.get("outcomes")
+    if ov is None or not ov.is_list or not ov.value:
+        span = ov.span if ov is not None else root.span
+        ctx.err("task-format", "a task declares its `outcomes` (a list)", span,
+                "for example `- skill: success`")  # fmt: skip
+    else:
+        for item in ov.value:  # type: ignore[union-attr]
+            o = _outcome(ctx, item)
+            if o is not None:
+                items.append(o)
+    if any(d.is_error for d in diags):
+        return None, diags
+    crit = Outcomes(tuple(items))
+    return (
+        TaskSpec(
+            name=Path(path).stem,
+            skill=skill,
+            scene=world.scene,
+            world=world.path,
+            binding=tuple(bind.items()),
+            criterion=crit,
+            timeout_s=float(timeout or 120.0),
+            start=start,
+            in_hand=in_hand,
+            tracked=tracked,
+            start_back=back,
+            safety_force=float(safety or 40.0),
+            liquid=crit.liquid is not None,
+        ),
+        diags,
+    )
+
+
+def task_dirs() -> tuple[Path, ...]:
+    """Folders of task files: the bundled ``models/tasks``, then each ``$SCTC_PATH``'s
+    ``tasks/``."""
+    dirs = [models_dir() / "tasks"]
+    env = os.environ.get("SCTC_PATH", "")
+    dirs += [Path(p) / "tasks" for p in env.split(os.pathsep) if p]
+    return tuple(d for d in dirs if d.is_dir())
+
+
+def load_task(path: str | Path, db: ObjectDB | None = None) -> TaskSpec:
+    """A task file; raises :class:`TaskFileError` with its diagnostics."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise TaskFileError(
+            [error("cannot-read", f"cannot read {p}: {exc}", Span(str(p), 1, 1))]
+        ) from None
+    task, diags = parse_task(text, str(p), db)
+    if task is None:
+        raise TaskFileError(diags)
+    return task
+
+
+def load_tasks(db: ObjectDB | None = None) -> dict[str, TaskSpec]:
+    """Every task file on the search path, by name (a later folder's task of the same name
+    is an error, not a silent override)."""
+    out: dict[str, TaskSpec] = {}
+    for d in task_dirs():
+        for f in sorted(d.glob("*.yaml")):
+            if f.stem in out:
+                raise TaskFileError([error("duplicate-task", f"task `{f.stem}` is defined twice",
+                                           Span(str(f), 1, 1))])  # fmt: skip
+            out[f.stem] = load_task(f, db)
+    return out

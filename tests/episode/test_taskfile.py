@@ -1,0 +1,161 @@
+"""Task files: the bundled tasks are data, their outcomes measured in the simulation, and a
+wrong task file is a located diagnostic."""
+
+from __future__ import annotations
+
+import textwrap
+
+import pytest
+
+from sctc.episode import default_tasks
+from sctc.episode.outcomes import JointOpen, LiquidIn, OffsetPast, Outcomes, SkillSuccess
+from sctc.episode.taskfile import TaskFileError, load_tasks, parse_task
+from sctc.sim import Simulation, load_scene
+
+
+def test_the_bundled_tasks_are_task_files():
+    tasks = default_tasks()
+    assert set(tasks) == {"pour_water", "open_drawer", "open_door"}
+    pour, drawer, door = tasks["pour_water"], tasks["open_drawer"], tasks["open_door"]
+    assert pour.binding == (("grasped", "thermos"), ("target", "mug"))
+    assert (pour.start, pour.in_hand, pour.liquid, pour.safety_force) == (
+        "in_hand", ("grasped",), True, 25.0)  # fmt: skip
+    (lq,) = pour.criterion.items
+    assert isinstance(lq, LiquidIn) and lq.fraction == 0.8
+    assert (lq.source.radius, lq.source.height) == pytest.approx((0.034, 0.25))  # the class's
+    assert (drawer.start, drawer.start_back, drawer.tracked) == (
+        "before", 0.15, (("drawer", "handle"),))  # fmt: skip
+    (j,) = drawer.criterion.items
+    assert (j.joint, j.at_least) == ("drawer_slide", pytest.approx(0.2))
+    hinge, through = door.criterion.items
+    assert (hinge.joint, hinge.ever) == ("door_hinge", True)
+    assert (through.of, through.ref, through.axis) == ("wheelchair.origin", "doorway.origin", "x")
+    assert through.at_least == pytest.approx(0.65) and door.timeout_s == 150.0
+    assert default_tasks()["open_door"].criterion is not door.criterion  # fresh state per run
+
+
+def test_outcomes_measure_the_simulation():
+    sim = Simulation(load_scene("drawer"))
+    crit = Outcomes((JointOpen("drawer_slide", 0.2),))
+    crit.bind(sim)
+    assert not crit.done(sim) and crit.progress(sim) == pytest.approx(0.0, abs=0.01)
+    adr = sim.model.joint("drawer_slide").qposadr[0]
+    sim.data.qpos[adr] = 0.1
+    assert crit.progress(sim) == pytest.approx(0.5, abs=1e-6) and not crit.done(sim)
+    sim.data.qpos[adr] = 0.25
+    assert crit.done(sim)
+    sim = Simulation(load_scene("door"))
+    crit = Outcomes(
+        (
+            JointOpen("door_hinge", 1.0, ever=True),
+            OffsetPast("wheelchair.origin", "doorway.origin", "x", 0.65),
+            SkillSuccess(),
+        )  # fmt: skip
+    )
+    crit.bind(sim)
+    adr = sim.model.joint("door_hinge").qposadr[0]
+    sim.data.qpos[adr] = 1.2
+    crit.progress(sim)  # the door stood open once: that outcome stays met
+    sim.data.qpos[adr] = 0.0
+    assert not crit.done(sim)
+    through = crit.items[1]
+    assert through.value(sim) == pytest.approx(-0.97, abs=1e-6)  # the chair before the door
+    crit.on_terminal("success")
+    base = sim.model.joint("base_x").qposadr[0]
+    sim.data.qpos[base] = 0.97 + 0.65 + 0.01
+    import mujoco
+
+    mujoco.mj_forward(sim.model, sim.data)
+    assert crit.done(sim)
+
+
+def _task(tmp_path, text: str):
+    p = tmp_path / "t.yaml"
+    p.write_text(textwrap.dedent(text))
+    return parse_task(p.read_text(), str(p))
+
+
+def test_task_file_mistakes_are_located(tmp_path):
+    task, diags = _task(
+        tmp_path,
+        """\
+        skill: open_drawer.sct
+        world: drawer
+        start: {before: drawer, back: 15 parsecs}
+        timeout: 90
+        outcomes:
+          - joint: {role: drawr, joint: slide, at_least: 20 cm}
+          - poured: {}
+          - offset: {of: wheelchair.origin, from: drawer.origin, along: w, at_least: 1 m}
+        """,
+    )
+    assert task is None
+    got = {(d.code, d.span.line, d.span.column) for d in diags}
+    assert ("task-value", 3, 31) in got  # parsecs
+    assert ("task-value", 4, 10) in got  # a bare 90: not a time
+    assert ("task-role", 6, 19) in got  # drawr
+    assert ("unknown-outcome", 7, 5) in got
+    assert ("task-value", 8, 65) in got  # along: w
+    role = next(d for d in diags if d.code == "task-role")
+    assert role.hint == "did you mean `drawer`?"
+    task, diags = _task(tmp_path, "skill: open_drawer.sct\nworld: drawer\n")
+    assert task is None and [d.code for d in diags] == ["task-format"]  # no outcomes
+    task, diags = _task(tmp_path, "skill: pour_water.sct\nworld: kitchen\noutcomes:\n"
+                        "  - liquid: {from: target, into: grasped, at_least: 80}\n")  # fmt: skip
+    assert [d.code for d in diags] == ["task-value"]  # 80 is not a fraction
+
+
+def test_a_users_task_folder_adds_tasks(tmp_path, monkeypatch):
+    (tmp_path / "tasks").mkdir()
+    (tmp_path / "tasks" / "reach_mug.yaml").write_text(
+        textwrap.dedent(
+            """\
+            # bound by class: the skill's one container role takes the mug (no bind: given)
+            skill: reach.sct
+            world: drawer
+            outcomes:
+              - skill: success
+              - joint: {role: box, joint: slide, at_least: 5 cm}
+            """
+        )
+    )
+    (tmp_path / "tasks" / "reach.sct").write_text(
+        'import "lib/motion.sct"\n\nskill reach(box: drawer)\n  interface: x1, x2, x3, trigger\n'
+        "  phase go initial\n    use translate()\n    -> done success when trigger\n"
+    )
+    monkeypatch.setenv("SCTC_PATH", str(tmp_path))
+    tasks = load_tasks()
+    t = tasks["reach_mug"]
+    assert t.binding == (("box", "drawer"),) and t.start == "home"
+    assert [type(o) for o in t.criterion.items] == [SkillSuccess, JointOpen]
+    (tmp_path / "tasks" / "open_drawer.yaml").write_text("skill: x.sct\nworld: drawer\n")
+    with pytest.raises(TaskFileError) as e:
+        load_tasks()
+    assert e.value.diagnostics[0].code == "duplicate-task"
+
+
+def test_liquid_outcomes_need_a_container_class(tmp_path):
+    task, diags = _task(
+        tmp_path,
+        """\
+        skill: open_door.sct
+        world: door
+        outcomes:
+          - liquid: {from: door, into: doorway, at_least: 0.5}
+        """,
+    )
+    assert task is None and {d.code for d in diags} == {"task-value"}
+    assert "holds no liquid" in diags[0].message and "inner_radius" in diags[0].hint
+
+
+def test_the_docs_task_file_is_the_bundled_one():
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    doc = (root / "docs" / "tasks.md").read_text()
+    example = doc.split("```yaml\n", 1)[1].split("```", 1)[0]
+    task, diags = parse_task(example, str(root / "models" / "tasks" / "example.yaml"))
+    assert task is not None and not diags, diags
+    bundled = default_tasks()["open_drawer"]
+    for field in ("skill", "binding", "start", "start_back", "tracked", "timeout_s"):
+        assert getattr(task, field) == getattr(bundled, field), field
