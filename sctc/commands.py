@@ -157,6 +157,7 @@ def _run(
     max_time: float | None,
     world: str | None,
     pose_error=(0.0, 0.0),
+    vary: bool = False,
 ) -> int:
     from sctc.episode import EpisodeError, run_episode
     from sctc.users import make_user
@@ -175,6 +176,7 @@ def _run(
             progress=_live(),
             world=world,
             pose_error=pose_error,
+            vary_seed=seed if vary else None,
         )
     except (EpisodeError, ValueError, ImportError, OSError, KeyError) as exc:
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
@@ -253,6 +255,7 @@ def cmd_run(args) -> int:
         args.max_time,
         args.world,
         err,
+        args.vary,
     )
 
 
@@ -289,6 +292,7 @@ def cmd_study(args) -> int:
         max_time_s=args.max_time,
         out_dir=args.out,
         pose_error=_pose_error(args),
+        vary=args.vary,
     )
     if args.json:
         print(
@@ -340,6 +344,9 @@ def register(sub) -> None:
     c.add_argument("--out", metavar="DIR", help="where to write the log, metrics and report")
     c.add_argument("--max-time", type=float, metavar="S", help="simulated time limit [s]")
     _add_pose_error(c, "perception error on every object pose")
+    c.add_argument(
+        "--vary", action="store_true", help="move the task's objects in its ranges (by --seed)"
+    )
     c.set_defaults(fn=cmd_run)
 
     c = sub.add_parser("demo", help="pour water in the kitchen with a simulated user")
@@ -358,6 +365,9 @@ def register(sub) -> None:
     c.add_argument("--max-time", type=float, metavar="S")
     c.add_argument("--out", metavar="DIR", help="keep every trial's files here")
     _add_pose_error(c, "perception error on every object pose, in every trial")
+    c.add_argument(
+        "--vary", action="store_true", help="move each task's objects in its ranges, per seed"
+    )
     c.add_argument("--json", action="store_true")
     c.set_defaults(fn=cmd_study)
 

@@ -46,6 +46,7 @@ class Trial(NamedTuple):
     max_time_s: float | None = None
     out_dir: str | None = None
     pose_error: tuple[float, float] = (0.0, 0.0)  # perception error: [m], [rad]
+    vary: bool = False  # objects moved within the task's ranges, drawn from the seed
 
 
 def plan(
@@ -57,6 +58,7 @@ def plan(
     max_time_s: float | None = None,
     out_dir: str | Path | None = None,
     pose_error: tuple[float, float] = (0.0, 0.0),
+    vary: bool = False,
 ) -> list[Trial]:
     """The study's trials: seeds ``seed .. seed + trials - 1`` for every (task, control,
     profile), the same seeds across conditions so that they pair up."""
@@ -79,7 +81,7 @@ def plan(
                     if out_dir is not None:
                         d = str(Path(out_dir) / task / control / prof / f"seed{seed + i}")
                     out.append(Trial(task, control, prof, seed + i, max_time_s, d,
-                                     tuple(pose_error)))  # fmt: skip
+                                     tuple(pose_error), vary))  # fmt: skip
     return out
 
 
@@ -95,12 +97,12 @@ def run_trial(trial: Trial) -> dict:
         if trial.out_dir is None:
             with tempfile.TemporaryDirectory(prefix="sctc-study-") as d:
                 res = run_episode(trial.task, user, trial.control, trial.seed, d,
-                                  max_time_s=trial.max_time_s,
-                                  pose_error=trial.pose_error)  # fmt: skip
+                                  max_time_s=trial.max_time_s, pose_error=trial.pose_error,
+                                  vary_seed=trial.seed if trial.vary else None)  # fmt: skip
         else:
             res = run_episode(trial.task, user, trial.control, trial.seed, trial.out_dir,
-                              max_time_s=trial.max_time_s,
-                              pose_error=trial.pose_error)  # fmt: skip
+                              max_time_s=trial.max_time_s, pose_error=trial.pose_error,
+                              vary_seed=trial.seed if trial.vary else None)  # fmt: skip
         m = res.metrics
         rec.update(
             success=bool(res.success),
@@ -114,6 +116,8 @@ def run_trial(trial: Trial) -> dict:
         for k in ("liquid_in_target_fraction", "liquid_spilled_fraction"):
             if k in m:
                 rec[k] = float(m[k])
+        if "placement_offsets" in m:
+            rec["placement_offsets"] = m["placement_offsets"]
     except Exception as e:  # noqa: BLE001 - one broken trial must not stop the study
         rec.update(success=False, reason="error", error=f"{type(e).__name__}: {e}",
                    traceback=traceback.format_exc(limit=5))  # fmt: skip
@@ -183,13 +187,15 @@ def run_study(
     max_time_s: float | None = None,
     out_dir: str | Path | None = None,
     pose_error: tuple[float, float] = (0.0, 0.0),
+    vary: bool = False,
 ) -> dict:
     """Run the study; returns :func:`aggregate`'s dict plus ``"trials"`` (every record),
     ``"config"`` and ``"paper"``. ``progress(done, total, record)`` is called after each trial.
     ``workers``: local processes (``1``: in this process). ``max_time_s`` [s] caps each
     episode (default: the task's timeout). ``out_dir``: keep each episode's files there.
-    ``pose_error``: perception error on every object, (position [m], angle [rad])."""
-    todo = plan(tasks, trials, profiles, controls, seed, max_time_s, out_dir, pose_error)
+    ``pose_error``: perception error on every object, (position [m], angle [rad]). ``vary``:
+    each trial moves the task's objects within its ``vary`` ranges, drawn from its seed."""
+    todo = plan(tasks, trials, profiles, controls, seed, max_time_s, out_dir, pose_error, vary)
     records: list[dict] = []
     if workers <= 1:
         for t in todo:
@@ -209,7 +215,7 @@ def run_study(
     out["trials"] = records
     out["config"] = {"tasks": list(tasks), "trials": trials, "profiles": list(profiles),
                      "controls": list(controls), "seed": seed, "workers": workers,
-                     "max_time_s": max_time_s}  # fmt: skip
+                     "max_time_s": max_time_s, "vary": vary}  # fmt: skip
     out["paper"] = PAPER
     return out
 

@@ -13,3 +13,6 @@ safety_force: 60 N  # manual control's threshold; shared control uses the skill'
 outcomes:
   - joint: {role: door, joint: hinge, at_least: 1 rad, ever: true}
   - offset: {of: wheelchair.origin, from: doorway.origin, along: x, at_least: 65 cm}
+# where a chair stops before a door varies: the door in its frame, relative to the chair
+vary:
+  - {objects: [door, doorway], lateral: 15 cm, depth: 15 cm, yaw: 10 deg}

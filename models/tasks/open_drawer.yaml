@@ -9,3 +9,6 @@ timeout: 90 s
 safety_force: 60 N  # manual control's threshold; shared control uses the skill's
 outcomes:
   - joint: {role: drawer, joint: slide, at_least: 20 cm}
+# the cabinet relative to the chair
+vary:
+  - {objects: [drawer], lateral: 10 cm, depth: 10 cm, yaw: 20 deg}

@@ -8,3 +8,7 @@ timeout: 90 s
 safety_force: 25 N  # manual control's threshold; shared control uses the skill's
 outcomes:
   - liquid: {from: grasped, into: target, at_least: 0.8}
+# the thermos and the mug anywhere near their places on the table, within the arm's reach
+vary:
+  - {objects: [thermos], lateral: 5 cm, depth: 5 cm, yaw: 30 deg}
+  - {objects: [mug], lateral: 10 cm, depth: 5 cm, yaw: 30 deg}

@@ -30,6 +30,8 @@ from sctc.episode.perception import Perception, pose_errors, pose_matrix
 from sctc.episode.record import Recorder
 from sctc.episode.start import start_at_home, start_before, start_in_hand
 from sctc.episode.tasks import TaskSpec, default_tasks
+from sctc.episode.vary import Offset, draw
+from sctc.episode.vary import apply as apply_offsets
 from sctc.frontend import check_file
 from sctc.ir import ControllerParams
 from sctc.objects.db import ObjectDB, load_db
@@ -142,6 +144,7 @@ class Episode:
         perception_rate_hz: float = 100.0,
         settle_s: float = 1.0,
         hook: Callable[[float, Simulation], None] | None = None,
+        vary_seed: int | None = None,
     ) -> None:
         task = resolve_task(task)
         if control not in CONTROLS:
@@ -165,6 +168,10 @@ class Episode:
         self.skill = skill
         classes = {r: wfile.instance(i).cls for r, i in task.binding}
         placements = _placements(wfile)
+        self.offsets: tuple[Offset, ...] = ()
+        if vary_seed is not None:  # the task's placement ranges, drawn from the seed
+            self.offsets = draw(task.vary, vary_seed)
+            placements = apply_offsets(placements, self.offsets)
         scene = wfile.scene or task.scene
         if task.start == "in_hand":
             held_inst = dict(task.binding)[task.in_hand[0]]
@@ -456,6 +463,8 @@ class Episode:
             realtime_factor=round(elapsed / max(wall, 1e-9), 2),
             pose_error=list(self.pose_error),
         )
+        if self.offsets:
+            metrics["placement_offsets"] = [o.as_dict() for o in self.offsets]
         if self.control == "shared":
             metrics["final_phase"] = self.rt.phase
             metrics["phases_visited"] = list(dict.fromkeys(

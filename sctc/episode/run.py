@@ -58,6 +58,7 @@ def run_episode(
     perception_rate_hz: float = 100.0,
     settle_s: float = 1.0,
     hook: Callable[[float, Simulation], None] | None = None,
+    vary_seed: int | None = None,
 ) -> EpisodeResult:
     """Run ``task`` with ``user`` until success, abort, a safety trip or the timeout.
 
@@ -68,7 +69,9 @@ def run_episode(
     (``time``, ``phase``, ``progress``, ``realtime``). ``settle_s`` [s]: after the skill's
     success phase (or the liquid reaching the mug) the episode runs on this long so the
     outcome is measured at rest. ``hook(t, sim)`` is called at the log rate (100 Hz), for
-    tests and instrumentation. ``viewer``: MuJoCo's viewer, the keyboard replacing ``user``.
+    tests and instrumentation. ``vary_seed``: move the task's objects within its ``vary``
+    ranges, drawn from this seed (``sctc.episode.vary``; the offsets are in the metrics).
+    ``viewer``: MuJoCo's viewer, the keyboard replacing ``user``.
     With ``out_dir``, writes ``log.npz``, ``events.json`` and ``metrics.json`` (and
     ``video.gif`` + frames with ``video``).
     """
@@ -76,7 +79,7 @@ def run_episode(
     ep = Episode(task, vuser or user, control, seed, out_dir, max_time_s, video, progress,
                  world=world, pose_error=pose_error, manual=manual, user_rate_hz=user_rate_hz,
                  perception_rate_hz=perception_rate_hz, settle_s=settle_s,
-                 hook=hook)  # fmt: skip
+                 hook=hook, vary_seed=vary_seed)  # fmt: skip
     if vuser is None:
         while ep.step():
             pass

@@ -25,13 +25,15 @@ from sctc.diagnostics import Diagnostic, did_you_mean, error
 from sctc.episode.liquid import Container
 from sctc.episode.outcomes import JointOpen, LiquidIn, OffsetPast, Outcome, Outcomes, SkillSuccess
 from sctc.episode.tasks import TaskSpec
+from sctc.episode.vary import VaryGroup
 from sctc.ir import Span
 from sctc.located_yaml import LV, YamlError, load_located
 from sctc.objects.db import ObjectDB, load_db_checked, parse_quantity
 from sctc.objects.world import World, load_world
 from sctc.paths import models_dir, skills_dir
 
-TASK_KEYS = ("skill", "world", "bind", "start", "tracked", "timeout", "safety_force", "outcomes")
+TASK_KEYS = ("skill", "world", "bind", "start", "tracked", "timeout", "safety_force", "outcomes",
+             "vary")  # fmt: skip
 OUTCOME_KINDS = ("skill", "liquid", "joint", "offset")
 
 
@@ -170,6 +172,38 @@ def _outcome(ctx: _Ctx, item: LV) -> Outcome | None:
     return OffsetPast(of, ref, str(axis.value), d, ever)
 
 
+def _vary(ctx: _Ctx, v: LV | None) -> tuple[VaryGroup, ...]:
+    """``vary: [{objects: [..], depth: .., lateral: .., yaw: ..}]`` (sctc.episode.vary)."""
+    if v is None or v.value is None:
+        return ()
+    if not v.is_list:
+        ctx.err("task-format", "vary is a list of groups", v.span)
+        return ()
+    names = {i.name for i in ctx.world.instances}
+    out = []
+    for g in v.value:  # type: ignore[union-attr]
+        if not g.is_map or g.get("objects") is None or not g.get("objects").is_list:
+            ctx.err("task-format", "a vary group names its `objects` (a list)", g.span)
+            continue
+        for k, ks in g.keys:
+            if k not in ("objects", "depth", "lateral", "yaw"):
+                ctx.err("task-format", f"vary: unknown field `{k}`", ks,
+                        did_you_mean(k, ("objects", "depth", "lateral", "yaw")))  # fmt: skip
+        insts = []
+        for o in g.get("objects").value:  # type: ignore[union-attr]
+            if str(o.value) not in names:
+                ctx.err("task-role", f"vary: the world has no object `{o.value}`", o.span,
+                        did_you_mean(str(o.value), names))  # fmt: skip
+            insts.append(str(o.value))
+        ranges = []
+        for key, dim in (("depth", U.LENGTH), ("lateral", U.LENGTH), ("yaw", U.ANGLE)):
+            q = g.get(key)
+            ranges.append(ctx.quantity(q, dim, f"vary.{key}") if q is not None else 0.0)
+        if insts and all(r is not None for r in ranges):
+            out.append(VaryGroup(tuple(insts), *(abs(r) for r in ranges)))  # type: ignore[arg-type]
+    return tuple(out)
+
+
 def _skill_path(v: str, task_path: Path) -> Path:
     p = Path(v)
     if p.is_absolute():
@@ -274,6 +308,7 @@ def parse_task(
             o = _outcome(ctx, item)
             if o is not None:
                 items.append(o)
+    vary = _vary(ctx, root.get("vary"))
     if any(d.is_error for d in diags):
         return None, diags
     crit = Outcomes(tuple(items))
@@ -292,6 +327,7 @@ def parse_task(
             start_back=back,
             safety_force=float(safety or 40.0),
             liquid=crit.liquid is not None,
+            vary=vary,
         ),
         diags,
     )

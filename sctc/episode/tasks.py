@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Protocol
 
 from sctc import ir
 from sctc.episode.outcomes import Outcomes, SkillSuccess
+from sctc.episode.vary import VaryGroup
 
 if TYPE_CHECKING:
     from sctc.codegen.compile import CompiledSkill
@@ -56,6 +57,7 @@ class TaskSpec:
     start_back: float = 0.15  # [m]
     safety_force: float = 40.0
     liquid: bool = False
+    vary: tuple[VaryGroup, ...] = ()  # placement ranges for varied trials (sctc.episode.vary)
 
     @property
     def roles(self) -> dict[str, str]:

@@ -159,3 +159,29 @@ def test_the_docs_task_file_is_the_bundled_one():
     bundled = default_tasks()["open_drawer"]
     for field in ("skill", "binding", "start", "start_back", "tracked", "timeout_s"):
         assert getattr(task, field) == getattr(bundled, field), field
+
+
+def test_placements_vary_within_the_declared_ranges():
+    import numpy as np
+
+    from sctc.episode.vary import apply, draw
+
+    door = default_tasks()["open_door"]
+    (g,) = door.vary
+    assert g.instances == ("door", "doorway")
+    assert (g.lateral, g.depth, g.yaw) == pytest.approx((0.15, 0.15, np.radians(10)))
+    offsets = [draw(door.vary, s)[0] for s in range(200)]
+    assert offsets[3] == draw(door.vary, 3)[0]  # reproducible per seed
+    assert (
+        max(abs(o.lateral) for o in offsets) <= 0.15 and max(abs(o.yaw) for o in offsets) <= g.yaw
+    )
+    assert max(abs(o.lateral) for o in offsets) > 0.12  # the range is used
+    H = np.eye(4)
+    H[:3, 3] = (0.97, -0.38, 0.0)
+    chair = np.eye(4)
+    out = apply({"door": H, "doorway": H.copy(), "wheelchair": chair}, draw(door.vary, 7))
+    np.testing.assert_allclose(out["door"], out["doorway"])  # they move together
+    o = draw(door.vary, 7)[0]
+    np.testing.assert_allclose(out["door"][:3, 3], (0.97 + o.depth, -0.38 + o.lateral, 0.0))
+    assert np.degrees(np.arctan2(out["door"][1, 0], out["door"][0, 0])) == pytest.approx(
+        np.degrees(o.yaw))  # fmt: skip

@@ -81,3 +81,13 @@ def test_plan_carries_the_perception_error():
 
     trials = plan(("open_drawer",), 2, ("semg",), ("shared",), pose_error=(0.02, 0.087))
     assert [t.pose_error for t in trials] == [(0.02, 0.087)] * 2
+
+
+@pytest.mark.skipif(not SIM, reason="SCTC_SKIP_SIM_TESTS=1")
+def test_a_varied_trial_moves_the_objects_and_records_where():
+    rec = study.run_trial(study.Trial("open_drawer", "shared", "semg", 4, 1.0, vary=True))
+    assert rec["reason"] != "error", rec
+    (off,) = rec["placement_offsets"]
+    assert off["objects"] == ["drawer"] and abs(off["lateral_m"]) <= 0.1
+    assert off != study.run_trial(study.Trial("open_drawer", "shared", "semg", 5, 1.0,
+                                              vary=True))["placement_offsets"][0]  # fmt: skip
