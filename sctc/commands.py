@@ -160,6 +160,7 @@ def _run(
     vary: bool = False,
 ) -> int:
     from sctc.episode import EpisodeError, run_episode
+    from sctc.episode.start import StartError
     from sctc.users import make_user
 
     try:
@@ -178,7 +179,7 @@ def _run(
             pose_error=pose_error,
             vary_seed=seed if vary else None,
         )
-    except (EpisodeError, ValueError, ImportError, OSError, KeyError) as exc:
+    except (EpisodeError, StartError, ValueError, ImportError, OSError, KeyError) as exc:
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
         print(f"\nsctc run: {msg}", file=sys.stderr)
         return 1

@@ -139,3 +139,11 @@ def test_a_user_class_from_objects_dir_reaches_the_run(tmp_path):
     r = _sctc("run", str(skill), "--objects", str(objects), "--world", str(world),
               "--user", "replay:/nonexistent.csv")  # fmt: skip
     assert r.returncode == 1 and "nonexistent.csv" in r.stderr, r.stderr  # it got that far
+
+
+def test_a_start_the_arm_cannot_reach_is_a_message_not_a_traceback(tmp_path):
+    # seed 8 of the door's placement ranges puts the handle out of the arm's reach at start
+    r = _sctc("run", str(skills_dir() / "open_door.sct"), "--user", "semg", "--seed", "8",
+              "--vary", "--max-time", "1", "--out", str(tmp_path))  # fmt: skip
+    assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr
+    assert "no arm posture reaches the start pose before 'door'" in r.stderr
