@@ -156,3 +156,33 @@ def load_located(text: str, path: str) -> LV | None:
         raise YamlError(
             "nesting-too-deep", "the YAML is nested too deeply", Span(path, 1, 1)
         ) from None
+
+
+def numbers(
+    v: LV | None, n: int, where: str, code: str, diags: list, default: float = 0.0
+) -> tuple[float, ...]:
+    """A list of ``n`` plain numbers (no booleans); else a diagnostic ``code`` at ``v`` and
+    ``n`` times ``default``. ``None`` (the key is absent) is the default silently."""
+    from sctc.diagnostics import error
+
+    if v is None:
+        return (default,) * n
+    items = v.value if isinstance(v.value, list) else None
+    if not (
+        items is not None
+        and len(items) == n
+        and all(isinstance(x.value, (int, float)) and not isinstance(x.value, bool) for x in items)
+    ):
+        diags.append(error(code, f"{where}: expected {n} numbers, got {v.plain()!r}", v.span))
+        return (default,) * n
+    return tuple(float(x.value) for x in items)  # type: ignore[arg-type]
+
+
+def unknown_keys(v: LV, allowed: tuple[str, ...], what: str, code: str, diags: list) -> None:
+    """A diagnostic ``code`` at each key of the mapping ``v`` that is not in ``allowed``."""
+    from sctc.diagnostics import did_you_mean, error
+
+    for k, ks in v.keys:
+        if k not in allowed:
+            hint = did_you_mean(k, allowed) or f"use {', '.join(allowed)}"
+            diags.append(error(code, f"{what}: unknown key `{k}`", ks, hint))

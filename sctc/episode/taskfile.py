@@ -27,7 +27,7 @@ from sctc.episode.outcomes import JointOpen, LiquidIn, OffsetPast, Outcome, Outc
 from sctc.episode.tasks import TaskSpec
 from sctc.episode.vary import VaryGroup
 from sctc.ir import Span
-from sctc.located_yaml import LV, YamlError, load_located
+from sctc.located_yaml import LV, YamlError, load_located, unknown_keys
 from sctc.objects.db import ObjectDB, load_db_checked, parse_quantity
 from sctc.objects.world import World, load_world
 from sctc.paths import models_dir, skills_dir
@@ -226,10 +226,7 @@ def parse_task(
     if root is None or not root.is_map:
         return None, [error("task-format", "a task file maps skill, world, outcomes, ...",
                             Span(path, 1, 1))]  # fmt: skip
-    for k, ks in root.keys:
-        if k not in TASK_KEYS:
-            hint = did_you_mean(k, TASK_KEYS) or f"use {', '.join(TASK_KEYS)}"
-            diags.append(error("task-format", f"unknown key `{k}`", ks, hint))
+    unknown_keys(root, TASK_KEYS, "task", "task-format", diags)
     sk, wv = root.get("skill"), root.get("world")
     if sk is None or wv is None:
         diags.append(error("task-format", "a task names its `skill` and its `world`",

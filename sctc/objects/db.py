@@ -20,7 +20,7 @@ from pathlib import Path
 from sctc.analyze import units as U
 from sctc.diagnostics import Diagnostic, did_you_mean, error
 from sctc.ir import IDENTITY, Pose, Span
-from sctc.located_yaml import LV, YamlError, load_located
+from sctc.located_yaml import LV, YamlError, load_located, numbers, unknown_keys
 from sctc.paths import models_dir
 
 # names a property may not take: they already mean something after `role.`
@@ -143,20 +143,6 @@ def parse_quantity(v: object) -> tuple[float, U.Dim]:
     return value * scale, dim
 
 
-def _vec3(v: LV | None, where: str, diags: list[Diagnostic], span: Span) -> tuple[float, ...]:
-    if v is None:
-        return (0.0, 0.0, 0.0)
-    items = v.value if isinstance(v.value, list) else None
-    if not (
-        items is not None
-        and len(items) == 3
-        and all(isinstance(x.value, (int, float)) and not isinstance(x.value, bool) for x in items)
-    ):
-        diags.append(error("class-format", f"{where}: expected three numbers", v.span or span))
-        return (0.0, 0.0, 0.0)
-    return tuple(float(x.value) for x in items)  # type: ignore[arg-type]
-
-
 def _frame(cls: str, fname: str, fb: LV, diags: list[Diagnostic]) -> FrameSpec | None:
     where = f"{cls}.frames.{fname}"
     if fb.value is None:
@@ -164,16 +150,7 @@ def _frame(cls: str, fname: str, fb: LV, diags: list[Diagnostic]) -> FrameSpec |
     if not fb.is_map:
         diags.append(error("class-format", f"{where}: expected {{xyz: [..], rpy: [..]}}", fb.span))
         return None
-    for k, ks in fb.keys:
-        if k not in ("xyz", "rpy", "facing"):
-            diags.append(
-                error(
-                    "class-format",
-                    f"{where}: unknown key `{k}`",
-                    ks,
-                    did_you_mean(k, ("xyz", "rpy", "facing")) or "a frame has xyz, rpy or facing",
-                )
-            )
+    unknown_keys(fb, ("xyz", "rpy", "facing"), where, "class-format", diags)
     fc = fb.get("facing")
     if fc is not None:
         toward = fc.get("toward") if fc.is_map else None
@@ -190,8 +167,8 @@ def _frame(cls: str, fname: str, fb: LV, diags: list[Diagnostic]) -> FrameSpec |
             str(body.value) if body is not None else "origin",
             (str(pair[0].value), str(pair[1].value)),
         )
-    xyz = _vec3(fb.get("xyz"), where + ".xyz", diags, fb.span)
-    rpy = _vec3(fb.get("rpy"), where + ".rpy", diags, fb.span)
+    xyz = numbers(fb.get("xyz"), 3, where + ".xyz [m]", "class-format", diags)
+    rpy = numbers(fb.get("rpy"), 3, where + ".rpy [rad]", "class-format", diags)
     return FrameSpec(fname, Pose(xyz, rpy))  # type: ignore[arg-type]
 
 
@@ -241,16 +218,7 @@ def parse_classes(root: LV | None, path: str, diags: list[Diagnostic]) -> list[C
         if not body.is_map:
             diags.append(error("class-format", f"class `{name}` must be a mapping", body.span))
             continue
-        for k, kspan in body.keys:
-            if k not in CLASS_KEYS:
-                diags.append(
-                    error(
-                        "class-format",
-                        f"class `{name}`: unknown key `{k}`",
-                        kspan,
-                        did_you_mean(k, CLASS_KEYS) or f"a class has {', '.join(CLASS_KEYS)}",
-                    )
-                )
+        unknown_keys(body, CLASS_KEYS, f"class `{name}`", "class-format", diags)
         frames: list[FrameSpec] = []
         fb = body.get("frames")
         if fb is not None and fb.value is not None:

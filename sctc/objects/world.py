@@ -16,7 +16,7 @@ from pathlib import Path
 
 from sctc.diagnostics import Diagnostic, did_you_mean, error
 from sctc.ir import IDENTITY, Pose, Span
-from sctc.located_yaml import LV, YamlError, load_located
+from sctc.located_yaml import LV, YamlError, load_located, numbers, unknown_keys
 from sctc.objects.db import ObjectDB, load_db
 from sctc.paths import SCENES, models_dir, scene_path
 
@@ -76,39 +76,10 @@ def scene_objects(scene: str) -> dict[str, str]:
     return {}
 
 
-def _numbers(v: LV | None, n: int, where: str, diags: list[Diagnostic], span: Span) -> tuple:
-    if v is None:
-        return (0.0,) * n
-    items = v.value if isinstance(v.value, list) else None
-    if not (
-        items is not None
-        and len(items) == n
-        and all(isinstance(x.value, (int, float)) and not isinstance(x.value, bool) for x in items)
-    ):
-        diags.append(
-            error("world-pose", f"{where}: expected {n} numbers, got {v.plain()!r}", v.span)
-        )
-        return (0.0,) * n
-    return tuple(float(x.value) for x in items)  # type: ignore[arg-type]
-
-
 def _pose(v: LV, where: str, diags: list[Diagnostic]) -> Pose:
-    xyz = _numbers(v.get("xyz"), 3, f"{where}.xyz [m]", diags, v.span)
-    rpy = _numbers(v.get("rpy"), 3, f"{where}.rpy [rad]", diags, v.span)
+    xyz = numbers(v.get("xyz"), 3, f"{where}.xyz [m]", "world-pose", diags)
+    rpy = numbers(v.get("rpy"), 3, f"{where}.rpy [rad]", "world-pose", diags)
     return Pose(xyz, rpy)  # type: ignore[arg-type]
-
-
-def _unknown_keys(v: LV, allowed: tuple[str, ...], what: str, diags: list[Diagnostic]) -> None:
-    for k, ks in v.keys:
-        if k not in allowed:
-            diags.append(
-                error(
-                    "world-format",
-                    f"{what}: unknown key `{k}`",
-                    ks,
-                    did_you_mean(k, allowed) or f"use {', '.join(allowed)}",
-                )
-            )
 
 
 def _instance(
@@ -125,7 +96,7 @@ def _instance(
             )
         )
         return None
-    _unknown_keys(body, INSTANCE_KEYS, f"object `{name}`", diags)
+    unknown_keys(body, INSTANCE_KEYS, f"object `{name}`", "world-format", diags)
     cls_lv = body.get("class")
     assert cls_lv is not None
     cls = str(cls_lv.value)
@@ -205,7 +176,7 @@ def load_world(
             )
         ]
     diags: list[Diagnostic] = []
-    _unknown_keys(root, WORLD_KEYS, "world", diags)
+    unknown_keys(root, WORLD_KEYS, "world", "world-format", diags)
     scene = None
     sv = root.get("scene")
     if sv is not None and sv.value is not None:
@@ -236,7 +207,7 @@ def load_world(
     cv = root.get("wheelchair")
     if cv is not None:
         if cv.is_map:
-            _unknown_keys(cv, ("xyz", "rpy"), "wheelchair", diags)
+            unknown_keys(cv, ("xyz", "rpy"), "wheelchair", "world-format", diags)
             chair = _pose(cv, "wheelchair", diags)
         else:
             diags.append(
