@@ -111,6 +111,20 @@ def load_skill(task: TaskSpec, world: WorldFile, db: ObjectDB) -> CompiledSkill:
     return compile_skill(res.skill)
 
 
+def _checked(cmd: Command) -> tuple[tuple[float, ...], bool, str]:
+    """A user's command as the episode uses it: channels clipped to [-1, 1] and a 0/1
+    trigger, or, if any channel or the trigger is not a finite number (NaN, inf, garbage),
+    zero channels and no press, with the reason."""
+    try:
+        vals = [float(c) for c in cmd.channels]
+        trig = float(cmd.trigger)
+    except (TypeError, ValueError):
+        return (0.0,) * len(tuple(cmd.channels or ())), False, f"unreadable command {cmd!r}"
+    if not all(math.isfinite(v) for v in vals) or trig not in (0.0, 1.0):
+        return (0.0,) * len(vals), False, f"non-finite input: channels {vals}, trigger {trig}"
+    return tuple(min(1.0, max(-1.0, v)) for v in vals), trig == 1.0, ""
+
+
 def _placements(world: WorldFile) -> dict[str, np.ndarray]:
     out = {i.name: pose_matrix(i.pose) for i in world.instances}
     out["wheelchair"] = pose_matrix(world.wheelchair)
@@ -223,6 +237,7 @@ class Episode:
         self.n_channels = len(skill.channels) if control == "shared" else 3
         self.cmd = Command((0.0,) * self.n_channels, False)
         self.channels: tuple[float, ...] = self.cmd.channels
+        self._ch, self._trigger, self._rejected = self.cmd.channels, False, ""
         self._user_every = max(1, int(round(1.0 / (user_rate_hz * dt))))
         self._perc_every = max(1, int(round(1.0 / (perception_rate_hz * dt))))
         self._log_every = max(1, int(round(0.01 / dt)))
@@ -317,9 +332,13 @@ class Episode:
             else:
                 self.phase = f"manual:{self.manual_ctl.mode}"
             self.cmd = self.user.act(self.observation(state))
+            self._ch, self._trigger, bad = _checked(self.cmd)
+            if bad != self._rejected:
+                if bad:  # a non-finite channel or trigger: hold, never a press or a lurch
+                    rec.event(t, "input_rejected", self.phase, bad)
+                self._rejected = bad
         cmd = self.cmd
-        ch = tuple(float(np.clip(c, -1.0, 1.0)) for c in cmd.channels)
-        trigger = bool(cmd.trigger)
+        ch, trigger = self._ch, self._trigger
         if self.drive is not None or self.hold:
             ch, trigger = (0.0,) * len(ch), False
         self.channels = ch
