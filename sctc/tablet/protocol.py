@@ -60,6 +60,20 @@ def _number(v: object) -> float | None:
     return f if math.isfinite(f) else None
 
 
+class _DuplicateKey(Exception):
+    pass
+
+
+def _unique(pairs: list[tuple[str, object]]) -> dict:
+    """A JSON object whose keys are all different (else the last would silently win)."""
+    out: dict = {}
+    for k, v in pairs:
+        if k in out:
+            raise _DuplicateKey(k)
+        out[k] = v
+    return out
+
+
 def parse_message(raw: object) -> Message | Rejected:
     """Validate one frame from the live channel (``str`` or ``bytes``)."""
     if isinstance(raw, (bytes, bytearray)):
@@ -69,7 +83,9 @@ def parse_message(raw: object) -> Message | Rejected:
     if len(raw.encode("utf-8", "replace")) > MAX_BYTES:
         return Rejected(f"message longer than {MAX_BYTES} bytes")
     try:
-        obj = json.loads(raw, parse_constant=lambda c: float("nan"))
+        obj = json.loads(raw, parse_constant=lambda c: float("nan"), object_pairs_hook=_unique)
+    except _DuplicateKey as e:
+        return Rejected(f"key {str(e)[:40]!r} appears twice; send each field once")
     except (ValueError, RecursionError):
         return Rejected("not JSON")
     if not isinstance(obj, dict):

@@ -31,6 +31,12 @@ def test_input_is_parsed_and_clipped():
         ('{"type": "device", "device": "gripper"}', "device must be"),
         ('{"type": "select", "delta": 5}', "-1 or 1"),
         ('{"type": "choose", "task": 3}', "task id"),
+        # the last key would win: a page could hide a press behind a harmless first value
+        (
+            '{"type": "input", "channels": [0, 0, 0], "trigger": false, "trigger": true}',
+            "appears twice",
+        ),
+        ('{"type": "input", "type": "choose", "channels": [0, 0, 0]}', "appears twice"),
         ("[" * 100000 + "]" * 100000, "longer"),
     ],
 )
