@@ -295,12 +295,26 @@ class Projector:
         }
         relaxed: list[int] = []
         x = None
+
+        def rows_for(cs: list[int]) -> tuple[int, ...]:
+            return tuple(sorted(i for c in cs for i in rows_of[c]))
+
         for ci in self.relax_order:
             relaxed.append(ci)
-            rows = tuple(sorted(i for c in relaxed for i in rows_of[c]))
-            x = self._solve_relaxed(rows)
+            x = self._solve_relaxed(rows_for(relaxed))
             if x is not None:
                 break
+        if x is not None and len(relaxed) > 1:
+            # give way minimally: take back each relaxed constraint, highest priority first,
+            # that the others leave room for (relaxing in order over-relaxes: a low-priority
+            # constraint tried first may not have been in the conflict at all)
+            for ci in sorted(relaxed[:-1], key=self.relax_order.index, reverse=True):
+                trial = [c for c in relaxed if c != ci]
+                xt = self._solve_relaxed(rows_for(trial))
+                if xt is not None:
+                    relaxed, x = trial, xt
+            x = self._solve_relaxed(rows_for(relaxed))  # the QP state of the final set
+        rows = rows_for(relaxed)
         names = tuple(self.phase.constraints[c] for c in relaxed)
         if x is None:  # even the fully relaxed QP failed: hold the previous target
             return ProjectionResult(self.H_prev, 1, float(self.vh[0]), names, "failed")

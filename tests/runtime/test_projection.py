@@ -79,6 +79,23 @@ def test_infeasible_hard_constraints_relax_lowest_priority_first():
     assert np.isfinite(r.target_pose).all()
 
 
+def test_relaxation_gives_way_minimally():
+    """The lowest-priority constraint is not in the conflict: relaxing in order would give it
+    up too. Only the conflicting one gives way, and the bystander still holds."""
+    H = pose((0.3, 0.0, 0.5))
+    bystander = ir.Bound("x_cap", ir.Dof(TCP, "x"), -ir.INF, 0.35, ir.Softness(True, 1.0, 0))
+    skill = one_phase(
+        bystander,
+        z_bound("high", 0.6, ir.INF, priority=2),
+        z_bound("low", -ir.INF, 0.4, priority=1),
+        mappings=(),
+    )
+    b, r = project_once(skill, H)
+    assert r.status == "relaxed" and r.relaxed == ("low",)
+    assert r.target_pose[2, 3] == pytest.approx(0.6, abs=1e-8)
+    assert r.target_pose[0, 3] <= 0.35 + 1e-8
+
+
 def test_equal_priority_relaxes_the_later_declared_constraint():
     H = pose((0.3, 0.0, 0.5))
     skill = one_phase(z_bound("first", 0.6, ir.INF), z_bound("second", -ir.INF, 0.4))
