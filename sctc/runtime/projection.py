@@ -5,7 +5,8 @@ rows, each QP solved by one warm-started proxsuite dense QP object per phase. Ha
 QP rows; soft rows get a slack with their weight (priority levels scale it by
 ``PRIORITY_GAIN``). When the hard rows are infeasible, hard constraints are relaxed
 (turned into heavily weighted soft rows) lowest priority first, later-declared first among
-equals, until the QP solves; the relaxed names are reported.
+equals, until the QP solves; then those not in the conflict are taken back (highest
+priority first), and the relaxed names are reported.
 
 Full SQP steps are taken until the linearisation predicts the rows poorly (model error
 above a quarter of the step); then the trust radius (largest step component) halves. This
