@@ -14,7 +14,7 @@ _LOG = logging.getLogger("sctc.control.safety")
 
 
 class SafetyEvent(NamedTuple):
-    time: float  # [s]
+    time: float  # [s] since the monitor's epoch (an episode's start: the clock of its log)
     force: float  # [N] estimated external force magnitude at the tcp
     threshold: float  # [N]
     phase: str
@@ -25,6 +25,7 @@ class SafetyMonitor:
 
     def __init__(self, samples: int = 3) -> None:
         self.samples = samples
+        self.epoch = 0.0  # [s] simulated time that trips are timed from (one clock per run)
         self.events: list[SafetyEvent] = []
         self._count = 0
         self.tripped = False
@@ -47,6 +48,7 @@ class SafetyMonitor:
         self._count = self._count + 1 if force > threshold else 0
         if self._count >= self.samples:
             self.tripped = True
+            time = time - self.epoch
             event = SafetyEvent(time, force, threshold, phase)
             self.events.append(event)
             _LOG.warning(

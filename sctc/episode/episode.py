@@ -251,6 +251,7 @@ class Episode:
         self._settle_until: float | None = None
         self.terminal: str | None = None
         self._t0_sim = sim.time
+        stack.safety.epoch = sim.time  # trips are timed in the episode's clock, as its log
         self._wall0 = _time.perf_counter()
         self._measured = MeasuredState()
         self.wrench = np.zeros(6)
@@ -462,8 +463,7 @@ class Episode:
         success = reason == "success"
         for ev in stack.safety.events[self._n_safety0 :]:
             if not any(e["kind"] == "safety_trip" for e in rec.events):
-                t_ev = ev.time - self._t0_sim
-                rec.event(t_ev, "safety_trip", ev.phase, f"force {ev.force:.1f} N")
+                rec.event(ev.time, "safety_trip", ev.phase, f"force {ev.force:.1f} N")
         metrics = {"task": task.name, "control": self.control, "seed": self.seed}
         metrics.update(
             success=success,

@@ -57,3 +57,15 @@ def test_trip_on_push_latches_and_resets(loop, caplog):
     lp.stack.reset_safety()
     lp.run(H_tar, params, 50)
     assert not lp.out.tripped
+
+
+def test_a_trip_is_timed_in_the_runs_clock(caplog):
+    """The log line and the event carry the same time, from the monitor's epoch (an
+    episode sets it at its start, so the time matches its events.json and metrics)."""
+    from sctc.control.safety import SafetyMonitor
+
+    m = SafetyMonitor(samples=1)
+    m.epoch = 2.5  # [s] of simulation spent setting the start up
+    with caplog.at_level(logging.WARNING, logger="sctc.control.safety"):
+        assert m.check(30.0, 10.0, 10.0, "push")
+    assert m.events[0].time == 7.5 and "t=7.500 s" in caplog.text
