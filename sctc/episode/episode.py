@@ -106,8 +106,8 @@ def load_skill(task: TaskSpec, world: WorldFile, db: ObjectDB) -> CompiledSkill:
     classes = {r: world.instance(i).cls for r, i in task.binding}
     res = check_file(path, db, instance_classes=classes)
     if res.skill is None:
-        msgs = "; ".join(str(getattr(d, "message", d)) for d in res.diagnostics[:5])
-        raise EpisodeError(f"skill {path} does not compile: {msgs}; run `sctc check {path}`")
+        text = render_text(sorted(res.diagnostics, key=sort_key), res.sources).rstrip()
+        raise EpisodeError(f"skill {path} does not compile for this world:\n{text}")
     return compile_skill(res.skill)
 
 
