@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-from sctc.diagnostics import Diagnostic, did_you_mean, error
+from sctc.diagnostics import Diagnostic, did_you_mean, error, warning
 from sctc.parse import ast as A
 
 MAX_BLOCK_DEPTH = 16
@@ -194,7 +194,11 @@ def phase_statements(
     used: set[str],
     chain: tuple[str, ...] = (),
 ) -> list[Flat]:
-    """The phase's statements: the parent's (without its transitions) first, then its own."""
+    """The phase's statements: the parent's (without its transitions) first, then its own.
+
+    A channel the phase maps itself replaces the parent's mapping of it (``extends`` never
+    adds two displacements for one input); a channel mapped twice by the phase's own
+    statements is a warning."""
     inherited: list[Flat] = []
     if phase.extends:
         parent = phases.get(phase.extends)
@@ -224,4 +228,50 @@ def phase_statements(
                 )
                 if not isinstance(f.stmt, A.TransitionStmt)
             ]
-    return inherited + expand(phase.body, blocks, diags, used)
+    own = expand(phase.body, blocks, diags, used)
+    mine = set().union(*(_map_channels(f) for f in own))
+    inherited = [f for f in inherited if not (_map_channels(f) & mine)]
+    if not chain:
+        _warn_double_maps(phase, inherited, own, diags)
+    return inherited + own
+
+
+def _map_channels(f: Flat) -> set[str]:
+    """The input channels a ``map`` statement reads (its plain names: ``x1``, ``x2``...)."""
+    if not isinstance(f.stmt, A.MapStmt):
+        return set()
+    names: set[str] = set()
+
+    def walk(node) -> None:
+        if isinstance(node, A.Ref):
+            if len(node.parts) == 1 and node.parts[0] not in ("inf", "time_in_phase"):
+                names.add(node.parts[0])
+        elif dataclasses.is_dataclass(node):
+            for fld in dataclasses.fields(node):
+                walk(getattr(node, fld.name))
+        elif isinstance(node, tuple):
+            for x in node:
+                walk(x)
+
+    walk(f.stmt.source)
+    return names
+
+
+def _warn_double_maps(
+    phase: A.PhaseDef, inherited: list[Flat], own: list[Flat], diags: list[Diagnostic]
+) -> None:
+    first: dict[str, Flat] = {}
+    for f in inherited + own:
+        for ch in sorted(_map_channels(f)):
+            prev = first.setdefault(ch, f)
+            if prev is f or (prev in inherited and f in inherited):
+                continue
+            where = f"{prev.stmt.span.path}:{prev.stmt.span.line}" if prev.stmt.span else "?"
+            diags.append(
+                warning(
+                    "channel-mapped-twice",
+                    f"channel `{ch}` is mapped twice in phase `{phase.name}` (also at {where})",
+                    f.stmt.span,
+                    "both displacements add up every cycle: map each channel once",
+                )
+            )
