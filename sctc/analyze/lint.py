@@ -155,6 +155,36 @@ def check_channels(skill: ir.Skill) -> list[Diagnostic]:
     return out
 
 
+def _auto_dones(g: ir.Guard) -> list[ir.AutoDone]:
+    if isinstance(g, ir.AutoDone):
+        return [g]
+    if isinstance(g, (ir.And, ir.Or)):
+        return [a for x in g.args for a in _auto_dones(x)]
+    if isinstance(g, ir.Not):
+        return _auto_dones(g.arg)
+    return []
+
+
+def check_auto_done(skill: ir.Skill) -> list[Diagnostic]:
+    """``auto done`` in a phase with no ``auto move`` is true from the phase's first cycle."""
+    out = []
+    for p in skill.phases:
+        if p.auto:
+            continue
+        for t in p.transitions:
+            for a in _auto_dones(t.guard):
+                out.append(
+                    warning(
+                        "auto-done-without-auto",
+                        f"`auto done` in phase `{p.name}`, which has no `auto move`: it is "
+                        f"true at once, so `-> {t.target}` fires as soon as the phase begins",
+                        a.span or t.span or p.span,
+                        "add an `auto move` to the phase, or use another condition",
+                    )
+                )
+    return out
+
+
 def lint(skill: ir.Skill, module: A.Module, used_blocks: set[str]) -> list[Diagnostic]:
     checks: Iterable[list[Diagnostic]] = (
         check_reachability(skill),
@@ -162,6 +192,7 @@ def lint(skill: ir.Skill, module: A.Module, used_blocks: set[str]) -> list[Diagn
         check_fixed_values(skill),
         check_unused_blocks(module, used_blocks),
         check_channels(skill),
+        check_auto_done(skill),
     )
     return [d for c in checks for d in c]
 
