@@ -9,6 +9,7 @@ written at 100 Hz. ``run_episode`` loops over it; the tablet steps it from its o
 from __future__ import annotations
 
 import copy
+import dataclasses
 import math
 import time as _time
 from collections.abc import Callable
@@ -28,12 +29,12 @@ from sctc.episode.observation import Command, Observation, User
 from sctc.episode.params import controller_params
 from sctc.episode.perception import Perception, pose_errors, pose_matrix
 from sctc.episode.record import Recorder
-from sctc.episode.start import start_at_home, start_before, start_in_hand
+from sctc.episode.start import POWER_GRASP, start_at_home, start_before, start_in_hand
 from sctc.episode.tasks import TaskSpec, default_tasks
 from sctc.episode.vary import Offset, draw
 from sctc.episode.vary import apply as apply_offsets
 from sctc.frontend import check_file
-from sctc.ir import ControllerParams
+from sctc.ir import ControllerParams, HandCommand
 from sctc.objects.db import ObjectDB, load_db
 from sctc.objects.world import World as WorldFile
 from sctc.objects.world import load_world
@@ -250,6 +251,12 @@ class Episode:
         self.success_at: float | None = None
         self._settle_until: float | None = None
         self.terminal: str | None = None
+        # the hand as the start left it: holding the object of an in-hand start
+        held = dict(task.binding).get(task.in_hand[0]) if task.in_hand else None
+        self._hand_kept = (
+            dataclasses.replace(POWER_GRASP, grasp=task.in_hand[0]) if held else HandCommand()
+        )
+        self._kept_cache: dict = {}
         self._t0_sim = sim.time
         stack.safety.epoch = sim.time  # trips are timed in the episode's clock, as its log
         self._wall0 = _time.perf_counter()
@@ -372,6 +379,15 @@ class Episode:
                 if params is None:
                     params = controller_params(r.controller)
                     self._params_cache[rt.phase_index] = params
+                if params.hand.configuration == "keep":  # no `hand` line: as it was
+                    key = (rt.phase_index, self._hand_kept)
+                    kept = self._kept_cache.get(key)
+                    if kept is None:
+                        kept = dataclasses.replace(params, hand=self._hand_kept)
+                        self._kept_cache[key] = kept
+                    params = kept
+                else:
+                    self._hand_kept = params.hand
                 self.H_tar = r.target_pose
                 self.phase, self.phase_index = r.phase, rt.phase_index
                 self.max_viol = max(self.max_viol, float(r.violation))

@@ -11,7 +11,10 @@ from sctc.lower.expand import Flat
 from sctc.lower.scope import ResolveError
 from sctc.parse import ast as A
 
-HAND_CONFIGURATIONS = ("open", "ready", "power", "pinch", "hook", "hold", "relax")
+HAND_CONFIGURATIONS = ("open", "ready", "power", "pinch", "hook", "hold", "relax", "keep")
+# A phase without a `hand` line keeps the hand as the previous phase left it (an object in
+# hand stays grasped until a phase opens the hand): the runtime resolves "keep".
+KEEP_HAND = ir.HandCommand("keep")
 
 
 class ControllerLowering:
@@ -133,7 +136,7 @@ class ControllerLowering:
                         hand = dataclasses.replace(
                             hand,
                             configuration="custom"
-                            if hand.configuration == "open"
+                            if hand.configuration in ("open", "keep")
                             else hand.configuration,
                         )
                     else:

@@ -9,7 +9,7 @@ from sctc import ir
 from sctc.analyze import units as U
 from sctc.diagnostics import Diagnostic, did_you_mean, error, warning
 from sctc.lower.constraints import ConstraintLowering
-from sctc.lower.controller import ControllerLowering
+from sctc.lower.controller import KEEP_HAND, ControllerLowering
 from sctc.lower.expand import Flat, phase_statements
 from sctc.lower.exprs import ExprLowerer, quantity, span_of
 from sctc.lower.mappings import MappingLowering
@@ -114,7 +114,9 @@ class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
         phases_ast = self._phase_table()
         phases = []
         defaults = self._controller(
-            [Flat(s, None, ()) for s in sk.defaults], ir.ControllerParams(), skill_level=True
+            [Flat(s, None, ()) for s in sk.defaults],
+            ir.ControllerParams(hand=KEEP_HAND),
+            skill_level=True,
         )
         for pd in phases_ast.values():
             ph = self._phase(pd, phases_ast, defaults)
