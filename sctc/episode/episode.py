@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import logging
 import math
 import time as _time
 from collections.abc import Callable
@@ -35,6 +36,16 @@ from sctc.episode.vary import Offset, draw
 from sctc.episode.vary import apply as apply_offsets
 from sctc.frontend import check_file
 from sctc.ir import ControllerParams, HandCommand
+from sctc.native.build import NativeUnavailable
+from sctc.native.cycle import native_cycle
+from sctc.native.skill import (
+    ALL_DONE,
+    CONTROL,
+    NOT_BEGUN,
+    S_VIOLMAX,
+    WARNING,
+    NativeRuntime,
+)
 from sctc.objects.db import ObjectDB, load_db
 from sctc.objects.world import World as WorldFile
 from sctc.objects.world import load_world
@@ -42,6 +53,7 @@ from sctc.paths import skills_dir
 from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World, bind
 from sctc.sim import Simulation, SimulationWarning, is_held
 
+_LOG = logging.getLogger("sctc.episode")
 CONTROLS = ("shared", "manual")
 DRIVE_ACCEL = (0.6, 1.5)  # [m/s^2], [rad/s^2]: a directly driven chair ramps at most this fast
 
@@ -126,6 +138,27 @@ def _checked(cmd: Command) -> tuple[tuple[float, ...], bool, str]:
     return tuple(min(1.0, max(-1.0, v)) for v in vals), trig == 1.0, ""
 
 
+def _bind_native(skill, world, H_start, cfg):
+    """The skill bound with its compiled functions and native QPs, or (no compiler, say)
+    interpreted, with the reason logged."""
+    try:
+        return bind(skill, world, H_start, cfg, native=True)
+    except NativeUnavailable as exc:
+        _LOG.warning("%s: the skill's functions run interpreted", exc)
+        return bind(skill, world, H_start, cfg)
+
+
+def _native_runtime(rt, sim, stack):
+    nc = native_cycle(sim, stack)
+    if nc is None:
+        return None
+    try:
+        return NativeRuntime(rt, nc)
+    except NativeUnavailable as exc:
+        _LOG.warning("%s: the runtime's cycle runs in Python", exc)
+        return None
+
+
 def _placements(world: WorldFile) -> dict[str, np.ndarray]:
     out = {i.name: pose_matrix(i.pose) for i in world.instances}
     out["wheelchair"] = pose_matrix(world.wheelchair)
@@ -160,6 +193,7 @@ class Episode:
         settle_s: float = 1.0,
         hook: Callable[[float, Simulation], None] | None = None,
         vary_seed: int | None = None,
+        native: bool = True,
     ) -> None:
         task = resolve_task(task)
         if control not in CONTROLS:
@@ -217,18 +251,17 @@ class Episode:
         self.manual_ctl: ManualControl | None = None
         self.rt = None
         self._params_cache: dict[int, ControllerParams] = {}
+        self._nrt = None  # the compiled cycle (sctc.native.skill), where it can be built
         if control == "shared":
-            self.rt = bind(
-                skill,
-                World(
-                    objects=self.percept.objects(self.frames),
-                    grasps=self._grasps_now(self.frames),
-                    wheelchair=sim.state().H_chair,
-                    grasped=dict.fromkeys(self.held, True),
-                ),
-                H_start,
-                RuntimeConfig(dt=dt),
+            world0 = World(
+                objects=self.percept.objects(self.frames),
+                grasps=self._grasps_now(self.frames),
+                wheelchair=sim.state().H_chair,
+                grasped=dict.fromkeys(self.held, True),
             )
+            self.rt = _bind_native(skill, world0, H_start, RuntimeConfig(dt=dt))
+            if native and self.rt.native is not None:
+                self._nrt = _native_runtime(self.rt, sim, stack)
             self.phase_names = tuple(p.name for p in skill.phases)
         else:
             cfg = manual or ManualConfig(safety_force=task.safety_force)
@@ -319,15 +352,132 @@ class Episode:
         try:
             self._cycle()
         except SimulationWarning as exc:
-            self.reason = "simulation"
-            self.rec.event(self.time, "simulation_warning", "", str(exc))
-            self.finished = True
+            self._warned(exc)
         if not self.finished:
             self.k += 1
         return not self.finished
 
+    def advance(self, max_cycles: int = 10) -> bool:
+        """Up to ``max_cycles`` cycles: the next one as :meth:`step`, then, where the compiled
+        cycle can run them, the cycles up to the next one in which Python has work (the
+        user's command, perception, the log). False once the episode has ended."""
+        if not self.step():
+            return False
+        n = self._chunk(max_cycles - 1)
+        if n > 0 and self._native_ok():
+            try:
+                self._native_chunk(n)
+            except SimulationWarning as exc:
+                self._warned(exc)
+        return not self.finished
+
+    def _warned(self, exc: SimulationWarning) -> None:
+        self.reason = "simulation"
+        self.rec.event(self.time, "simulation_warning", "", str(exc))
+        self.finished = True
+
+    # ------------------------------------------------------------------ the compiled cycle
+    def _tick(self, k: int) -> bool:
+        """Python has work at cycle ``k``: the user's command, perception, the log, the
+        progress report."""
+        return (k % self._user_every == 0 or k % self._perc_every == 0
+                or k % self._log_every == 0
+                or (self.progress_cb is not None and k % self._prog_every == 0))  # fmt: skip
+
+    def _chunk(self, n: int) -> int:
+        """How many of the next ``n`` cycles may run compiled: none that is a tick, past the
+        settling time or past the timeout, nor past the liquid's next exchange point."""
+        k0 = self.k
+        n = min(n, self.steps - k0)
+        liquid = self.sim.liquid
+        if liquid is not None:
+            n = min(n, 1 if liquid._parked else liquid.sub - liquid.k % liquid.sub)
+        m = 0
+        while m < n and not self._tick(k0 + m):
+            if self._settle_until is not None and (k0 + m) * self.dt >= self._settle_until:
+                break
+            m += 1
+        return m
+
+    def _native_ok(self) -> bool:
+        return (self._nrt is not None and not self.finished and self.drive is None
+                and not self.hold and not self._base.active and self.renderer is None
+                and self.params is not None and self._nrt.ready(self.params))  # fmt: skip
+
+    def _native_chunk(self, n: int) -> None:
+        """Cycles ``k .. k+n-1`` (none of them a tick) in C++; a cycle handed back to Python
+        is finished here, and the chunk goes on while the compiled cycle can run."""
+        nrt = self._nrt
+        e = math.sqrt(sum(c * c for c in self.channels)) * self.dt
+        while n > 0 and not self.finished:
+            params = self.params
+            res = nrt.run(n, False, params)
+            self._native_done(res.done, e)
+            self.k += res.done
+            n -= res.done
+            if res.code == ALL_DONE:
+                return
+            if res.code == WARNING:
+                self.k -= 1  # the warning is the last completed cycle's, as in step()
+                self.sim.check_warnings()
+                self.k += 1
+                if not self._native_ok():
+                    return
+                continue
+            self.effort += e
+            self._finish_cycle(res.code)
+            if self.finished:
+                return
+            self.k += 1
+            n -= 1
+            if not self._native_ok():
+                return
+
+    def _native_done(self, done: int, effort: float) -> None:
+        """Book ``done`` cycles the compiled cycle completed (of the phase ``self.phase``)."""
+        if not done:
+            return
+        sim, nrt = self.sim, self._nrt
+        self.max_viol = max(self.max_viol, float(nrt.S[S_VIOLMAX]))
+        pt = self.phase_time.get(self.phase, 0.0)
+        for _ in range(done):
+            self.effort += effort
+            pt += self.dt
+        self.phase_time[self.phase] = pt
+        if sim.liquid is not None:
+            for _ in range(done):
+                sim.liquid.after_step()
+            sim.check_warnings()
+        nc = nrt.nc
+        self.out = nc.output()
+        self.wrench = self.out.wrench
+        self.H_tar = self.rt.target_pose
+        self._H_chair_prev = nc.stack._law.args[11].copy()
+
+    def _finish_cycle(self, code: int) -> None:
+        """Cycle ``k``, handed back by the compiled cycle at ``code``, finished in Python."""
+        rt, t, sim = self.rt, self.time, self.sim
+        state = sim.state()
+        self._H_chair_prev = state.H_chair
+        if code == CONTROL:  # the target is accepted; the safety monitor decides
+            self.max_viol = max(self.max_viol, float(self._nrt.S[S_VIOLMAX]))
+            self.H_tar = rt.target_pose
+            params = self.params
+            out = self._nrt.nc.decide(params, self.phase)
+        else:
+            if code == NOT_BEGUN:
+                r = rt.step(UserInput(self._ch, self._trigger), MeasuredState(wrench=self.wrench))
+            else:
+                r = self._nrt.resume(code)
+            params = self._runtime_result(r, t)
+            if params is None:
+                return
+            out = None
+        self._control(params, state, self._ch, self._trigger, self.cmd, out)
+
+    # ------------------------------------------------------------------ the cycle
     def _cycle(self) -> None:
-        k, t, sim, stack, rec = self.k, self.time, self.sim, self.stack, self.rec
+        k, t, sim, rec = self.k, self.time, self.sim, self.rec
         crit, task = self.crit, self.task
         if k % self._perc_every == 0:
             self.frames = sim.frames()
@@ -371,36 +521,17 @@ class Episode:
                     )
                 else:
                     self._measured = MeasuredState(wrench=self.wrench)
-                r = rt.step(UserInput(ch, trigger), self._measured)
-                for e in r.events:
-                    if e.kind != "step_limited":
-                        rec.event(t, e.kind, e.phase, e.detail)
-                params = self._params_cache.get(rt.phase_index)
-                if params is None:
-                    params = controller_params(r.controller)
-                    self._params_cache[rt.phase_index] = params
-                if params.hand.configuration == "keep":  # no `hand` line: as it was
-                    key = (rt.phase_index, self._hand_kept)
-                    kept = self._kept_cache.get(key)
-                    if kept is None:
-                        kept = dataclasses.replace(params, hand=self._hand_kept)
-                        self._kept_cache[key] = kept
-                    params = kept
-                else:
-                    self._hand_kept = params.hand
-                self.H_tar = r.target_pose
-                self.phase, self.phase_index = r.phase, rt.phase_index
-                self.max_viol = max(self.max_viol, float(r.violation))
-                if r.terminal is not None and self.terminal is None:
-                    self.terminal = r.terminal
-                    rec.event(t, "terminal", self.phase, r.terminal)
-                    on_terminal = getattr(self.crit, "on_terminal", None)
-                    if on_terminal is not None:  # a task whose success is the skill's own
-                        on_terminal(r.terminal)
-                    if r.terminal == "abort":
-                        self.stop("abort")
+                if self._native_ok():
+                    # the cycle's input read here, the rest compiled (or handed back)
+                    if rt.begin(UserInput(ch, trigger), self._measured):
+                        self._native_first(state, ch, trigger, cmd)
                         return
-                    self._settle_until = t + self.settle_s
+                    r = rt._result("hold", 0, 1.0)
+                else:
+                    r = rt.step(UserInput(ch, trigger), self._measured)
+                params = self._runtime_result(r, t)
+                if params is None:
+                    return
             else:
                 params = self.params or controller_params(
                     rt.skill.phases[rt.phase_index].controller
@@ -415,10 +546,64 @@ class Episode:
             params = mc.params()
             self.phase_index = mc.mode_index
             self.phase = f"manual:{mc.mode}"
+        self._control(params, state, ch, trigger, cmd)
+
+    def _native_first(self, state, ch, trigger, cmd) -> None:
+        """The rest of a begun cycle ``k`` in C++, or handed back and finished in Python."""
+        res = self._nrt.run(1, True, self.params)
+        if res.done == 1:
+            self._native_done(1, 0.0)  # its effort is booked already
+            if res.code == WARNING:
+                self.sim.check_warnings()
+            self._after(state, ch, trigger, cmd, self.out)
+        else:
+            self._finish_cycle(res.code)
+
+    def _runtime_result(self, r, t: float) -> ControllerParams | None:
+        """The episode's side of a runtime step ``r``: its events, the phase's controller
+        parameters (the hand kept where the phase has no ``hand`` line), the target, a
+        terminal. None if the episode ended (an abort)."""
+        rt, rec = self.rt, self.rec
+        for e in r.events:
+            if e.kind != "step_limited":
+                rec.event(t, e.kind, e.phase, e.detail)
+        params = self._params_cache.get(rt.phase_index)
+        if params is None:
+            params = controller_params(r.controller)
+            self._params_cache[rt.phase_index] = params
+        if params.hand.configuration == "keep":  # no `hand` line: as it was
+            key = (rt.phase_index, self._hand_kept)
+            kept = self._kept_cache.get(key)
+            if kept is None:
+                kept = dataclasses.replace(params, hand=self._hand_kept)
+                self._kept_cache[key] = kept
+            params = kept
+        else:
+            self._hand_kept = params.hand
+        self.H_tar = r.target_pose
+        self.phase, self.phase_index = r.phase, rt.phase_index
+        self.max_viol = max(self.max_viol, float(r.violation))
+        if r.terminal is not None and self.terminal is None:
+            self.terminal = r.terminal
+            rec.event(t, "terminal", self.phase, r.terminal)
+            on_terminal = getattr(self.crit, "on_terminal", None)
+            if on_terminal is not None:  # a task whose success is the skill's own
+                on_terminal(r.terminal)
+            if r.terminal == "abort":
+                self.stop("abort")
+                return None
+            self._settle_until = t + self.settle_s
+        return params
+
+    def _control(self, params, state, ch, trigger, cmd, out=None) -> None:
+        """The controller stack toward ``H_tar`` (``out``: its output, already computed),
+        the safety check, the physics step, then :meth:`_after`."""
+        sim, stack, t = self.sim, self.stack, self.time
         self.params = params
         phase = self.phase
         self.phase_time[phase] = self.phase_time.get(phase, 0.0) + self.dt
-        out = stack.step(self.H_tar, params, state, phase=phase)
+        if out is None:
+            out = stack.step(self.H_tar, params, state, phase=phase)
         out = self._base.apply(out, stack, self.drive, self.hold, self.dt)
         self.out = out
         self.wrench = out.wrench
@@ -426,24 +611,31 @@ class Episode:
             self.trips += 1
             ev = stack.safety.events[-1] if stack.safety.events else None
             detail = f"force {ev.force:.1f} N > {ev.threshold:.1f} N" if ev else ""
-            rec.event(t, "safety_trip", phase, detail)
+            self.rec.event(t, "safety_trip", phase, detail)
             self.stop("safety")
             return
         sim.apply(out)
         sim.step()
+        self._after(state, ch, trigger, cmd, out)
+
+    def _after(self, state, ch, trigger, cmd, out) -> None:
+        """After cycle ``k``'s physics step: the video, the log, the outcome, the settling
+        time, the progress report."""
+        k, t, crit, phase = self.k, self.time, self.crit, self.phase
         if self.renderer is not None:
             self.renderer.maybe_frame(t)
         if k % self._log_every == 0:
             if self.hook is not None:
-                self.hook(t, sim)
+                self.hook(t, self.sim)
             lq = self.liquid["in_target"] if self.liquid else float("nan")
             u4 = (*ch[:3], *(0.0,) * (3 - len(ch[:3])), float(trigger))
             mi = self.manual_ctl.mode_index if self.manual_ctl else -1
-            rec.row(t, self.phase_index, u4, self.H_tar, out.H_cmd, out.H_tcp, state.H_chair,
-                    out.wrench, mi, lq, bool(cmd.switch_mode))  # fmt: skip
+            self.rec.row(t, self.phase_index, u4, self.H_tar, out.H_cmd, out.H_tcp,
+                         state.H_chair, out.wrench, mi, lq, bool(cmd.switch_mode))  # fmt: skip
+        sim = self.sim
         if k % self._perc_every == 0 and self.success_at is None and crit.done(sim):
             self.success_at = t
-            rec.event(t, "success", phase, "criterion met in simulation")
+            self.rec.event(t, "success", phase, "criterion met in simulation")
             self._settle_until = min(self._settle_until or math.inf, t + self.settle_s)
         if self._settle_until is not None and t >= self._settle_until:
             ok = self.success_at is not None or crit.done(sim)

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import math
+import weakref
+
 import numpy as np
 
 from sctc.runtime.step import BoundSkill
@@ -10,29 +13,55 @@ from sctc.runtime.step import BoundSkill
 def twist(H0: np.ndarray, H1: np.ndarray, dt: float) -> np.ndarray:
     """World twist (6: linear [m/s], angular [rad/s]) taking pose H0 to H1 in ``dt`` [s]."""
     R = H1[:3, :3] @ H0[:3, :3].T
-    c = float(np.clip(0.5 * (np.trace(R) - 1.0), -1.0, 1.0))
-    a = np.arccos(c)
+    c = min(1.0, max(-1.0, 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0)))
+    a = math.acos(c)
     w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    w = w * (0.5 * a / np.sin(a)) if a > 1e-9 else 0.5 * w
-    return np.concatenate([(H1[:3, 3] - H0[:3, 3]) / dt, w / dt])
+    w = w * (0.5 * a / math.sin(a)) if a > 1e-9 else 0.5 * w
+    out = np.empty(6)
+    out[:3] = (H1[:3, 3] - H0[:3, 3]) / dt
+    out[3:] = w / dt
+    return out
+
+
+class _Probe:
+    """A phase's ``hmap`` bound to buffers once (a CasADi call from numpy costs ~40 us)."""
+
+    def __init__(self, fn, n_p: int) -> None:
+        self.H = np.zeros(16)
+        self.P = np.zeros(n_p)
+        self.out = np.zeros(16)
+        self._buf, self._call = fn.buffer()
+        self._buf.set_arg(0, memoryview(self.H))
+        self._buf.set_arg(1, memoryview(self.P))
+        self._buf.set_res(0, memoryview(self.out))
+
+    def __call__(self) -> np.ndarray:
+        self._call()
+        return self.out.reshape(4, 4, order="F").copy()
+
+
+_PROBES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 def phase_mapping(rt: BoundSkill) -> np.ndarray:
     """6 x n_channels mapping of ``rt``'s current phase at its current target and world,
     by finite differences of the compiled ``hmap`` (one unit of each channel, trigger as is).
     """
-    fn = rt.skill.phases[rt.phase_index].functions["hmap"]
-    L = rt.layout
-    n = L.n_channels
-    P = rt.P.copy()
+    probes = _PROBES.setdefault(rt, {})
+    probe = probes.get(rt.phase_index)
+    if probe is None:
+        fn = rt.skill.phases[rt.phase_index].functions["hmap"]
+        probe = probes[rt.phase_index] = _Probe(fn, rt.P.size)
+    n = rt.layout.n_channels
+    P = probe.P
+    P[:] = rt.P
     P[:n] = 0.0
-    H = rt.H_prev
-    base = np.asarray(fn(H, P)).reshape(4, 4, order="F")
+    probe.H[:] = rt.H_prev
+    base = probe()
     out = np.zeros((6, n))
     dt = rt.cfg.dt
     for i in range(n):
         P[:n] = 0.0
         P[i] = 1.0
-        Hi = np.asarray(fn(H, P)).reshape(4, 4, order="F")
-        out[:, i] = twist(base, Hi, dt)
+        out[:, i] = twist(base, probe(), dt)
     return out

@@ -81,7 +81,7 @@ def run_episode(
                  perception_rate_hz=perception_rate_hz, settle_s=settle_s,
                  hook=hook, vary_seed=vary_seed)  # fmt: skip
     if vuser is None:
-        while ep.step():
+        while ep.advance():
             pass
         return ep.finish()
     from sctc.episode.viewer import KeyboardViewer

@@ -1,10 +1,11 @@
-"""Compiling ``cycle.cpp`` against the installed Pinocchio and MuJoCo, once per machine.
+"""Compiling ``cycle.cpp`` and ``skill.cpp`` against the installed packages, once per machine.
 
-Everything comes from the Python packages already installed: Pinocchio's headers and
-``libpinocchio_default`` from the ``pin`` wheel's cmeel prefix, Eigen from that prefix or
-from the ``casadi`` wheel, MuJoCo's headers and library from the ``mujoco`` wheel. The
-library is cached under ``<tmp>/sctc-native`` by a hash of the source, the flags and the
-package versions; the first build takes about a minute (Pinocchio's headers are heavy).
+Everything comes from the Python packages already installed: Pinocchio's and proxsuite's
+headers and ``libpinocchio_default`` from the cmeel prefix the ``pin`` and ``proxsuite``
+wheels share, Eigen from that prefix or from the ``casadi`` wheel, MuJoCo's headers and
+library from the ``mujoco`` wheel. Each library is cached under ``<tmp>/sctc-native`` by a
+hash of its source, the flags and the package versions; the first build of ``cycle.cpp``
+takes about a minute (Pinocchio's headers are heavy), of ``skill.cpp`` about 25 s.
 """
 
 from __future__ import annotations
@@ -21,7 +22,8 @@ from pathlib import Path
 from typing import NamedTuple
 
 _LOG = logging.getLogger("sctc.native")
-SOURCE = Path(__file__).with_name("cycle.cpp")
+SOURCE = Path(__file__).with_name("cycle.cpp")  # the control cycle (Pinocchio, MuJoCo)
+SKILL_SOURCE = Path(__file__).with_name("skill.cpp")  # the runtime's cycle (proxsuite)
 # Pinocchio's exported compile definitions (lib/cmake/pinocchio/pinocchioTargets.cmake):
 # the explicit template instantiations in libpinocchio_default, and boost's MPL limits.
 _DEFINES = (
@@ -78,8 +80,18 @@ def toolchain() -> Toolchain:
         includes=(pin_inc, pin_inc / "pinocchio" / "deprecated", eigen, mj_dir / "include"),
         libdirs=(prefix / "lib", mj_dir),
         libs=("-lpinocchio_default", "-lboost_serialization", f"-l:{mj_libs[-1].name}"),
-        versions=f"pin {pinocchio.__version__} mujoco {mujoco.__version__}",
+        versions=f"pin {pinocchio.__version__} mujoco {mujoco.__version__} "
+        f"proxsuite {_proxsuite_version()}",
     )
+
+
+def _proxsuite_version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("proxsuite")
+    except PackageNotFoundError:
+        return "?"
 
 
 def command(tc: Toolchain, src: Path, out: Path) -> list[str]:
@@ -88,32 +100,37 @@ def command(tc: Toolchain, src: Path, out: Path) -> list[str]:
     cmd += [f"-D{d}" for d in _DEFINES]
     cmd += [f"-I{p}" for p in tc.includes]
     cmd += [str(src), "-o", str(out)]
+    if src.name == SKILL_SOURCE.name:  # header-only proxsuite and Eigen: nothing to link
+        return cmd
     for p in tc.libdirs:
         cmd += [f"-L{p}", f"-Wl,-rpath,{p}"]
     return cmd + list(tc.libs)
 
 
-def library(cache_dir: Path | None = None) -> Path:
-    """The compiled cycle's shared library, built if not cached; ``NativeUnavailable`` if it
-    cannot be built."""
+def library(cache_dir: Path | None = None, source_file: Path = SOURCE) -> Path:
+    """The compiled library of ``source_file`` (``SOURCE`` or ``SKILL_SOURCE``), built if
+    not cached; ``NativeUnavailable`` if it cannot be built."""
     tc = toolchain()
-    source = SOURCE.read_text()
-    key = "\n".join([source, " ".join(command(tc, Path("s"), Path("o"))), tc.versions])
+    if source_file.name == SKILL_SOURCE.name and not (tc.includes[0] / "proxsuite").is_dir():
+        raise NativeUnavailable(f"proxsuite's C++ headers are not under {tc.includes[0]}")
+    source = source_file.read_text()
+    name = f"sctc_{source_file.stem}"
+    key = "\n".join([source, " ".join(command(tc, source_file, Path("o"))), tc.versions])
     digest = hashlib.sha1(key.encode()).hexdigest()[:16]
     folder = cache_dir or Path(tempfile.gettempdir()) / "sctc-native"
-    lib = folder / f"sctc_cycle_{digest}.so"
+    lib = folder / f"{name}_{digest}.so"
     if lib.exists():
         return lib
-    tmp = folder / f"sctc_cycle_{digest}_{os.getpid()}.so"
-    _LOG.warning("compiling sctc's native control cycle (once per machine, about a minute)")
+    tmp = folder / f"{name}_{digest}_{os.getpid()}.so"
+    _LOG.warning("compiling sctc's native %s (once per machine, under a minute)", source_file.name)
     try:
         folder.mkdir(parents=True, exist_ok=True)
-        subprocess.run(command(tc, SOURCE, tmp), check=True, capture_output=True, text=True)
+        subprocess.run(command(tc, source_file, tmp), check=True, capture_output=True, text=True)
         os.replace(tmp, lib)  # atomic: parallel processes may build the same library
     except (OSError, subprocess.CalledProcessError) as exc:
         tmp.unlink(missing_ok=True)
         detail = getattr(exc, "stderr", "") or str(exc)
-        raise NativeUnavailable(f"compiling {SOURCE.name} failed: {detail[-2000:]}") from exc
+        raise NativeUnavailable(f"compiling {source_file.name} failed: {detail[-2000:]}") from exc
     return lib
 
 
@@ -144,4 +161,36 @@ def _open(path: Path) -> ctypes.CDLL:
     dll.sctc_cycle_step.argtypes = [vp, ctypes.c_double, ctypes.c_int, ctypes.c_double, vp]
     dll.sctc_cycle_error.restype = ctypes.c_char_p
     dll.sctc_cycle_error.argtypes = [vp]
+    return dll
+
+
+def load_skill(cache_dir: Path | None = None) -> ctypes.CDLL:
+    """The compiled runtime cycle (``skill.cpp``), loaded, with its C signatures declared."""
+    return _open_skill(library(cache_dir, SKILL_SOURCE))
+
+
+@functools.cache
+def _open_skill(path: Path) -> ctypes.CDLL:
+    try:
+        dll = ctypes.CDLL(str(path))
+    except OSError as exc:
+        raise NativeUnavailable(f"loading {path} failed: {exc}") from exc
+    vp, ip, i, d = ctypes.c_void_p, ctypes.POINTER(ctypes.c_int), ctypes.c_int, ctypes.c_double
+    dp = ctypes.POINTER(ctypes.c_void_p)
+    dll.sctc_qp_new.restype = vp
+    dll.sctc_qp_new.argtypes = [i, i, vp, i, d]
+    dll.sctc_qp_free.restype = None
+    dll.sctc_qp_free.argtypes = [vp]
+    dll.sctc_qp_solve.restype = i
+    dll.sctc_qp_solve.argtypes = [vp, vp, vp, vp, vp, vp]
+    dll.sctc_skill_new.restype = vp
+    dll.sctc_skill_new.argtypes = [vp, vp, ip, vp]
+    dll.sctc_skill_free.restype = None
+    dll.sctc_skill_free.argtypes = [vp]
+    dll.sctc_skill_add_phase.restype = i
+    dll.sctc_skill_add_phase.argtypes = [vp, dp, dp, vp, i, i, i, i, i, vp]
+    dll.sctc_skill_run.restype = i
+    dll.sctc_skill_run.argtypes = [vp, i, i, i, vp, vp, d, i, d, vp, vp, vp, vp, i, vp]
+    dll.sctc_skill_error.restype = ctypes.c_char_p
+    dll.sctc_skill_error.argtypes = [vp]
     return dll

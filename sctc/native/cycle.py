@@ -161,16 +161,21 @@ class NativeCycle:
         ok = st._params is params and (st._heading is not None or not holds)
         self._ready = params if ok else None
 
-    def _safety(self, params: ControllerParams, phase: str) -> None:
-        """The compiled cycle computed everything but left the decision to the monitor."""
-        sim, st = self.sim, self.stack
+    def decide(self, params: ControllerParams, phase: str) -> StackOutput:
+        """The compiled cycle computed everything but left the decision to the safety
+        monitor: its output (the commands not applied, MuJoCo not stepped)."""
+        st = self.stack
         law, obs = st._law, st._obs
         tau, IPn, _, base, htau, _ = law.res
         st._H_tcp = law.args[0].copy()
-        out = st.finish(
+        return st.finish(
             tau, BaseCommand(float(base[0]), float(base[1])), htau, IPn, obs.res[1],
-            law.args[9], params, sim.time, phase,
+            law.args[9], params, self.sim.time, phase,
         )  # fmt: skip
+
+    def _safety(self, params: ControllerParams, phase: str) -> None:
+        sim = self.sim
+        out = self.decide(params, phase)
         sim.apply(out)
         sim.step()
         self._last = out

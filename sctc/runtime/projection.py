@@ -52,7 +52,10 @@ class ProjectionConfig:
     step_tol: float = 1e-10  # [m, rad] SQP step below which soft compromises are converged
     model_tol: float = 1e-7  # [m, rad] linearisation error accepted for soft compromises
     extra_sqp_iter: int = 32  # first fallback: more SQP iterations for a result off the hard rows
-    extra_budget_s: float = 0.002  # [s] wall-time budget of those extra iterations
+    # [s] wall-time budget of those extra iterations, or None: bounded by their count only,
+    # so that a run does not depend on the machine's speed (a study's seeds reproduce; the
+    # compiled and the Python cycle agree bit for bit). Set it on a real-time target.
+    extra_budget_s: float | None = None
     restore_iter: int = 32  # second fallback: hard-rows-only restoration iterations
 
 
@@ -85,9 +88,20 @@ class Projector:
     """Hot-path projection for one phase. Not thread-safe; one per bound skill and phase."""
 
     def __init__(
-        self, phase: CompiledPhase, P: np.ndarray, H_prev: np.ndarray, config: ProjectionConfig
+        self,
+        phase: CompiledPhase,
+        P: np.ndarray,
+        H_prev: np.ndarray,
+        config: ProjectionConfig,
+        functions: dict | None = None,
+        native_qp: bool = False,
     ):
-        """``P`` and ``H_prev`` are the caller's arrays, read on every :meth:`project`."""
+        """``P`` and ``H_prev`` are the caller's arrays, read on every :meth:`project`.
+
+        ``functions``: the phase's ``start`` and ``iter`` compiled (``casadi.external``),
+        used instead of the phase's own; ``native_qp``: the main QP solved by
+        ``sctc.native.skill.NativeQP`` (the compiled runtime cycle shares it).
+        """
         self.phase = phase
         self.cfg = config
         self.m = m = len(phase.rows)
@@ -106,7 +120,7 @@ class Projector:
         self.vh = np.zeros(1)
         self.va = np.zeros(1)
         self.me = np.zeros(1)
-        f = phase.functions
+        f = functions or phase.functions
         self._start_buf, self._start = f["start"].buffer()
         for i, a in enumerate((self.H_prev, self.P)):
             self._start_buf.set_arg(i, memoryview(a))
@@ -124,6 +138,14 @@ class Projector:
         self.hard = np.array([r.hard for r in phase.rows], dtype=bool)
         self._trust = np.inf
         self.Q = np.diag(phase.hessian)
+        self.native_qp = None
+        self.native_x = np.zeros(n)
+        if native_qp and m:
+            from sctc.native.skill import NativeQP
+
+            self.native_qp = NativeQP(n, m, phase.hessian, self.q, self._cbuf, self.l, self.u,
+                                      config.max_qp_iter, config.eps_abs)  # fmt: skip
+            self.native_x = self.native_qp.x
         self.qp = self._make_qp(n, m)
         self._qp_ready = False
         self._relaxed_qps: dict[tuple[int, ...], proxsuite.proxqp.dense.QP] = {}
@@ -162,6 +184,8 @@ class Projector:
             self._trust = 0.5 * big
 
     def _solve(self) -> np.ndarray | None:
+        if self.native_qp is not None:
+            return self.native_qp.solve()
         qp = self.qp
         if self._qp_ready:
             qp.update(g=self.q, C=self.C, l=self.l, u=self.u)
@@ -210,9 +234,10 @@ class Projector:
         status = "max_iter" if self.vh[0] > cfg.tol else "solved"
         return ProjectionResult(self.H_k, it, float(self.vh[0]), (), status)
 
-    def resume(self, done: int, deadline: float) -> ProjectionResult:
+    def resume(self, done: int, deadline: float | None = None) -> ProjectionResult:
         """More SQP iterations after :meth:`project` ended off the hard rows (``done`` QPs
-        so far): up to ``extra_sqp_iter`` more, stopping past ``deadline`` (perf_counter)."""
+        so far): up to ``extra_sqp_iter`` more, stopping past ``deadline`` (perf_counter [s],
+        None: no time limit)."""
         return self._sqp_loop(done, done + self.cfg.extra_sqp_iter, deadline)
 
     def correct_hard(self, Hc: np.ndarray, max_iter: int | None = None) -> ProjectionResult | None:

@@ -126,6 +126,7 @@ class BoundSkill:
         world: World,
         ee_pose: np.ndarray,
         config: RuntimeConfig = RuntimeConfig(),
+        native: bool = False,
     ):
         self.skill = skill
         self.cfg = config
@@ -156,12 +157,22 @@ class BoundSkill:
         self._i_t = L.scalar("t_phase")
         self._i_active = L.scalar("auto_active")
         self._i_done = L.scalar("auto_done")
+        # native: the phases' functions compiled to C and the main QPs in C++, shared with
+        # sctc.native.skill.NativeRuntime (NativeUnavailable if they cannot be built)
+        self.native = None
+        if native:
+            from sctc.native.skill import skill_functions
+
+            self.native = skill_functions(skill)
+        fns = self.native.functions if self.native is not None else [None] * len(skill.phases)
         self.projectors = [
-            Projector(p, self.P, self.H_prev, config.projection) for p in skill.phases
+            Projector(p, self.P, self.H_prev, config.projection, f, native_qp=native)
+            for p, f in zip(skill.phases, fns)
         ]
         self._guards = []
-        for p in skill.phases:
-            g = p.functions["guards"]
+        self._guard_arrays = []
+        for p, f in zip(skill.phases, fns):
+            g = (f or p.functions)["guards"]
             first = np.zeros(1)
             outs = (first, np.zeros(g.numel_out(1)), np.zeros(g.numel_out(2)))
             buf, call = g.buffer()
@@ -170,6 +181,7 @@ class BoundSkill:
             for i, o in enumerate(outs):
                 buf.set_res(i, memoryview(o))
             self._guards.append((buf, call, first, outs))
+            self._guard_arrays.append(outs)
         self.log: collections.deque[Event] = collections.deque(maxlen=config.log_size)
         self.cycle = 0
         self.time = 0.0
@@ -367,7 +379,9 @@ class BoundSkill:
         tol, pc = self.cfg.hard_tol, self.cfg.projection
         start = res.H.copy()
         if res.status in ("solved", "max_iter") and not res.relaxed:
-            more = pj.resume(res.iterations, time.perf_counter() + pc.extra_budget_s)
+            budget = pc.extra_budget_s
+            deadline = None if budget is None else time.perf_counter() + budget
+            more = pj.resume(res.iterations, deadline)
             if more.violation <= tol and not more.relaxed:
                 return more, "iterations"
             start = more.H.copy()
@@ -413,19 +427,53 @@ class BoundSkill:
     # ------------------------------------------------------------------ step
     def step(self, user_input, measured_state: MeasuredState | None = None) -> StepResult:
         """One control cycle. Never raises; see :class:`StepResult`."""
+        if not self.begin(user_input, measured_state):
+            return self._result("hold", 0, 1.0)
+        return self.resume()
+
+    def begin(self, user_input, measured_state: MeasuredState | None = None) -> bool:
+        """A cycle's start: the clock, the input and the measured state read. False if the
+        input was rejected (the cycle then holds: :meth:`step` returns that result)."""
         self.cycle += 1
         self.time += self.cfg.dt
         try:
             bad = self._read_input(user_input)
             if bad is not None:
-                return self._hold("input_rejected", bad)
+                self._event("input_rejected", bad)
+                self._limited = False
+                self.t_phase += self.cfg.dt
+                return False
             if measured_state is not None:
                 self._read_state(measured_state)
-            self._estimate_phase()
+            return True
+        except Exception as e:  # noqa: BLE001 - step must never raise
+            self._event("hold", f"internal error: {type(e).__name__}: {e}")
+            self._limited = False
+            self.t_phase += self.cfg.dt
+            return False
+
+    def accept_native(self, violation: float) -> None:
+        """The compiled cycle accepted targets (``sctc.native.skill``): what the Python step
+        records for a cycle with nothing rare in it."""
+        self._violation = violation
+        self._limited = False
+        self._relaxed = ()
+        self._fallback = None
+
+    def resume(self, stage: str = "estimate", res: ProjectionResult | None = None) -> StepResult:
+        """The rest of a begun cycle. ``stage``: "estimate" (from the phase estimation),
+        "relaxed" (the phase's first QP failed: relaxation) or "result" (``res`` is the
+        projection's result); the compiled cycle hands a cycle over at these points."""
+        try:
+            if stage == "estimate":
+                self._estimate_phase()
             self.P[self._i_t] = self.t_phase
             progress = self._auto()
             pj = self.projectors[self.phase_index]
-            res = pj.project()
+            if stage == "relaxed":
+                res = pj._relaxed_sqp()
+            elif res is None:
+                res = pj.project()
             if not np.isfinite(res.H @ res.H):
                 return self._hold("hold", f"non-finite projection ({res.status})")
             if res.relaxed != self._relaxed:
@@ -478,6 +526,11 @@ def bind(
     world: World,
     ee_pose: np.ndarray,
     config: RuntimeConfig = RuntimeConfig(),
+    native: bool = False,
 ) -> BoundSkill:
-    """Bind ``skill`` to ``world`` starting from the end-effector target ``ee_pose`` (4x4)."""
-    return BoundSkill(skill, world, ee_pose, config)
+    """Bind ``skill`` to ``world`` starting from the end-effector target ``ee_pose`` (4x4).
+
+    ``native``: evaluate the phases' functions compiled to C and solve the main QPs in C++,
+    as ``sctc.native.skill.NativeRuntime`` needs (``NativeUnavailable`` if they cannot be
+    built)."""
+    return BoundSkill(skill, world, ee_pose, config, native)

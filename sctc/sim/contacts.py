@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import weakref
+from typing import NamedTuple
+
 import mujoco
 import numpy as np
 
@@ -16,25 +19,48 @@ def _subtree(model: mujoco.MjModel, root: int) -> np.ndarray:
     return inside
 
 
+class _HandTable(NamedTuple):
+    part_of_geom: np.ndarray  # per geom: index into ``names`` of its hand part, or -1
+    names: tuple[str, ...]  # "palm", then the fingers
+    body_of_geom: np.ndarray
+
+
+_TABLES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _table(model: mujoco.MjModel) -> tuple[_HandTable, dict[str, np.ndarray]]:
+    """Per model, once: each geom's hand part, and the object subtrees' geom masks."""
+    got = _TABLES.get(model)
+    if got is None:
+        names = ("palm", *FINGERS)
+        part_of_body = np.full(model.nbody, -1, dtype=np.int64)
+        part_of_body[model.body("hand").id] = 0
+        for i, f in enumerate(FINGERS, start=1):
+            for seg in ("base", "prox", "mid", "dist"):
+                part_of_body[model.body(f"{f}_{seg}").id] = i
+        body = np.asarray(model.geom_bodyid, dtype=np.int64)
+        got = (_HandTable(part_of_body[body], names, body), {})
+        _TABLES[model] = got
+    return got
+
+
 def hand_contacts(model: mujoco.MjModel, data: mujoco.MjData, instance: str) -> set[str]:
     """Names of the hand parts (``palm`` or a finger name) touching body ``instance``."""
-    obj = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, instance)
-    if obj < 0:
-        raise KeyError(f"no body {instance!r} in the scene")
-    in_obj = _subtree(model, obj)
-    hand = model.body("hand").id
-    part = {hand: "palm"}
-    for f in FINGERS:
-        for seg in ("base", "prox", "mid", "dist"):
-            part[model.body(f"{f}_{seg}").id] = f
-    touching: set[str] = set()
-    for c in data.contact[: data.ncon]:
-        b1, b2 = model.geom_bodyid[c.geom1], model.geom_bodyid[c.geom2]
-        if in_obj[b1] and b2 in part:
-            touching.add(part[b2])
-        elif in_obj[b2] and b1 in part:
-            touching.add(part[b1])
-    return touching
+    tab, objects = _table(model)
+    in_obj = objects.get(instance)
+    if in_obj is None:
+        obj = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, instance)
+        if obj < 0:
+            raise KeyError(f"no body {instance!r} in the scene")
+        in_obj = objects[instance] = _subtree(model, obj)[tab.body_of_geom]
+    n = data.ncon
+    if n == 0:
+        return set()
+    g = data.contact.geom[:n]
+    g1, g2 = g[:, 0], g[:, 1]
+    p1, p2 = tab.part_of_geom[g1], tab.part_of_geom[g2]
+    hit = np.concatenate([p2[in_obj[g1] & (p2 >= 0)], p1[in_obj[g2] & (p1 >= 0)]])
+    return {tab.names[i] for i in np.unique(hit)}
 
 
 def is_grasped(model: mujoco.MjModel, data: mujoco.MjData, instance: str) -> bool:

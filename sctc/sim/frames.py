@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import weakref
+
 import mujoco
 import numpy as np
 
@@ -14,15 +16,28 @@ def site_pose(model: mujoco.MjModel, data: mujoco.MjData, site: int) -> np.ndarr
     return H
 
 
+_FRAME_SITES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _frame_sites(model: mujoco.MjModel) -> tuple[np.ndarray, tuple[str, ...]]:
+    got = _FRAME_SITES.get(model)
+    if got is None:
+        names = [(i, model.site(i).name) for i in range(model.nsite)]
+        names = [(i, n) for i, n in names if "." in n]
+        got = (np.array([i for i, _ in names], dtype=np.int64), tuple(n for _, n in names))
+        _FRAME_SITES[model] = got
+    return got
+
+
 def frame_poses(model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
     """World poses (4x4) of every site named ``<instance>.<frame>``, including ``ee.tcp``,
     ``ee.flange`` and ``wheelchair.origin``."""
-    out = {}
-    for i in range(model.nsite):
-        name = model.site(i).name
-        if "." in name:
-            out[name] = site_pose(model, data, i)
-    return out
+    ids, names = _frame_sites(model)
+    H = np.zeros((len(ids), 4, 4))
+    H[:, :3, :3] = data.site_xmat[ids].reshape(-1, 3, 3)
+    H[:, :3, 3] = data.site_xpos[ids]
+    H[:, 3, 3] = 1.0
+    return dict(zip(names, H))
 
 
 def wheelchair_pose(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
