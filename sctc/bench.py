@@ -199,6 +199,10 @@ def run_bench(
     progress: Callable[[str], None] | None = None,
 ) -> dict:
     result: dict = {}
+    if "episodes" in sections:
+        from sctc.episode.speed import episodes_section
+
+        result["episodes"] = episodes_section(quick, progress)
     if "frontend" in sections:
         if progress:
             progress("frontend")
@@ -253,6 +257,12 @@ def _scene_line(e: dict) -> str:
 
 def format_table(result: dict) -> str:
     lines = []
+    quick = bool((result.get("machine") or {}).get("quick"))
+    ep = result.get("episodes")
+    if ep:
+        from sctc.episode.speed import format_lines
+
+        lines += format_lines(ep, quick)
     fe = result.get("frontend")
     if fe:
         lines.append(
@@ -287,10 +297,9 @@ def format_table(result: dict) -> str:
             lines.append(f"scenes.{name:8s} {e}")
             continue
         target = SCENE_TARGETS.get(name)
-        quick = (result.get("machine") or {}).get("quick")
         span = " over 10 s; --quick times 1 s from a scene still settling" if quick else ""
         goal = f" (target ≥ {target:g}x{span})" if target else ""
-        lines.append(f"scenes.{name:8s} {_scene_line(e)}{goal}")
+        lines.append(f"scenes.{name:8s} {_scene_line(e)}{goal} [proxy: the arm tracks a sine]")
         for sub in ("liquid_moving", "liquid_moving_coupled"):
             if sub in e:
                 also = goal if sub == "liquid_moving" else " (for comparison)"

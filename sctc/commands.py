@@ -20,7 +20,7 @@ def cmd_bench(args) -> int:
     sections = (
         tuple(args.only.split(","))
         if args.only
-        else ("frontend", "skills", "controller", "scenes", "tablet", "cli")
+        else ("episodes", "frontend", "skills", "controller", "scenes", "tablet", "cli")
     )
 
     def progress(msg: str) -> None:
@@ -378,6 +378,6 @@ def register(sub) -> None:
     c.add_argument(
         "--only",
         metavar="SECTIONS",
-        help="comma-separated: frontend, skills, controller, scenes, tablet, cli",
+        help="comma-separated: episodes, frontend, skills, controller, scenes, tablet, cli",
     )
     c.set_defaults(fn=cmd_bench)

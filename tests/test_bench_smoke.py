@@ -131,3 +131,20 @@ def test_bench_quick_cli():
         line = next(s for s in table if s.startswith(f"cli.{name} "))
         assert f"target ≤ {goal:g} s" in line and "x python -c pass" in line, line
     assert any(s.startswith("cli.python ") and "reference" in s for s in table)
+
+
+def test_bench_quick_episodes_run_the_compiled_cycle():
+    """The headline section: each bundled task's episode with the sEMG user, its real-time
+    factor beside a bare mj_step loop of the same model, on the compiled cycle."""
+    from sctc.episode.speed import TASKS, episodes_section, format_lines
+
+    sec = episodes_section(quick=True)
+    assert set(sec) == set(TASKS)
+    for task, e in sec.items():
+        assert "error" not in e, (task, e)
+        for key in ("realtime_factor", "bare_mj_step_us", "bare_realtime_factor",
+                    "share_of_bare", "compiled_share", "sim_time_s", "wall_time_s"):  # fmt: skip
+            assert e[key] is not None and e[key] > 0, (task, key, e)
+        assert e["cycle"] == "compiled", (task, e)
+        assert e["compiled_share"] > 0.5, (task, e)
+    assert len(format_lines(sec, quick=True)) == len(TASKS)

@@ -252,6 +252,9 @@ class Episode:
         self.rt = None
         self._params_cache: dict[int, ControllerParams] = {}
         self._nrt = None  # the compiled cycle (sctc.native.skill), where it can be built
+        # the compiled control cycle for cycles the runtime runs in Python (manual control)
+        self._nc = native_cycle(sim, stack) if native and control != "shared" else None
+        self._stale = False  # the compiled cycle ran since its output was last read
         if control == "shared":
             world0 = World(
                 objects=self.percept.objects(self.frames),
@@ -369,6 +372,7 @@ class Episode:
                 self._native_chunk(n)
             except SimulationWarning as exc:
                 self._warned(exc)
+            self._sync()
         return not self.finished
 
     def _warned(self, exc: SimulationWarning) -> None:
@@ -389,9 +393,6 @@ class Episode:
         settling time or past the timeout, nor past the liquid's next exchange point."""
         k0 = self.k
         n = min(n, self.steps - k0)
-        liquid = self.sim.liquid
-        if liquid is not None:
-            n = min(n, 1 if liquid._parked else liquid.sub - liquid.k % liquid.sub)
         m = 0
         while m < n and not self._tick(k0 + m):
             if self._settle_until is not None and (k0 + m) * self.dt >= self._settle_until:
@@ -407,16 +408,19 @@ class Episode:
     def _native_chunk(self, n: int) -> None:
         """Cycles ``k .. k+n-1`` (none of them a tick) in C++; a cycle handed back to Python
         is finished here, and the chunk goes on while the compiled cycle can run."""
-        nrt = self._nrt
+        nrt, liquid = self._nrt, self.sim.liquid
         e = math.sqrt(sum(c * c for c in self.channels)) * self.dt
         while n > 0 and not self.finished:
             params = self.params
-            res = nrt.run(n, False, params)
+            m = n
+            if liquid is not None:  # up to the liquid's next sample of the containers
+                m = min(n, 1 if liquid._parked else liquid.sub - liquid.k % liquid.sub)
+            res = nrt.run(m, False, params)
             self._native_done(res.done, e)
             self.k += res.done
             n -= res.done
             if res.code == ALL_DONE:
-                return
+                continue
             if res.code == WARNING:
                 self.k -= 1  # the warning is the last completed cycle's, as in step()
                 self.sim.check_warnings()
@@ -425,6 +429,7 @@ class Episode:
                     return
                 continue
             self.effort += e
+            self._sync()
             self._finish_cycle(res.code)
             if self.finished:
                 return
@@ -448,7 +453,15 @@ class Episode:
             for _ in range(done):
                 sim.liquid.after_step()
             sim.check_warnings()
-        nc = nrt.nc
+        self._stale = True
+
+    def _sync(self) -> None:
+        """The last compiled cycle's output, wrench, target and chair pose, as the Python
+        cycle would have left them."""
+        if not self._stale:
+            return
+        self._stale = False
+        nc = self._nrt.nc
         self.out = nc.output()
         self.wrench = self.out.wrench
         self.H_tar = self.rt.target_pose
@@ -553,6 +566,7 @@ class Episode:
         res = self._nrt.run(1, True, self.params)
         if res.done == 1:
             self._native_done(1, 0.0)  # its effort is booked already
+            self._sync()
             if res.code == WARNING:
                 self.sim.check_warnings()
             self._after(state, ch, trigger, cmd, self.out)
@@ -602,7 +616,16 @@ class Episode:
         self.params = params
         phase = self.phase
         self.phase_time[phase] = self.phase_time.get(phase, 0.0) + self.dt
-        if out is None:
+        nc = self._nc
+        free = self.drive is None and not self.hold and not self._base.active
+        if out is None and nc is not None and free:
+            nc.step(self.H_tar, params, phase, step_on_trip=False)  # applies and steps
+            out = self.out = nc.output()
+            self.wrench = out.wrench
+            if not out.tripped:
+                self._after(state, ch, trigger, cmd, out)
+                return
+        elif out is None:
             out = stack.step(self.H_tar, params, state, phase=phase)
         out = self._base.apply(out, stack, self.drive, self.hold, self.dt)
         self.out = out

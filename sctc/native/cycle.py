@@ -104,6 +104,7 @@ class NativeCycle:
         self._last: StackOutput | None = None
         self.native_cycles = 0
         self.python_cycles = 0
+        self._step_on_trip = True
 
     def __del__(self) -> None:
         handle = getattr(self, "_handle", None)
@@ -111,10 +112,13 @@ class NativeCycle:
             self._free(handle)
             self._handle = None
 
-    def step(self, H_tar: np.ndarray, params: ControllerParams, phase: str = "") -> None:
+    def step(self, H_tar: np.ndarray, params: ControllerParams, phase: str = "",
+             step_on_trip: bool = True) -> None:  # fmt: skip
         """One 1 ms cycle toward tcp target ``H_tar`` (4x4, world) with ``params``; raises
-        ``SimulationWarning`` as ``Simulation.step`` does."""
+        ``SimulationWarning`` as ``Simulation.step`` does. ``step_on_trip=False``: a cycle
+        whose safety check trips applies nothing and does not step (as an episode ends)."""
         st = self.stack
+        self._step_on_trip = step_on_trip
         if params is not self._ready or params is not st._params or st._obs_fresh:
             self._python(H_tar, params, phase)
             return
@@ -152,10 +156,13 @@ class NativeCycle:
     def _python(self, H_tar: np.ndarray, params: ControllerParams, phase: str) -> None:
         sim, st = self.sim, self.stack
         out = st.step(H_tar, params, sim.state(), phase)
-        sim.apply(out)
-        sim.step()
         self._last = out
         self.python_cycles += 1
+        if out.tripped and not self._step_on_trip:
+            self._ready = None
+            return
+        sim.apply(out)
+        sim.step()
         b = params.whole_body
         holds = b.enabled and b.hold_heading
         ok = st._params is params and (st._heading is not None or not holds)
@@ -176,10 +183,12 @@ class NativeCycle:
     def _safety(self, params: ControllerParams, phase: str) -> None:
         sim = self.sim
         out = self.decide(params, phase)
-        sim.apply(out)
-        sim.step()
         self._last = out
         self.python_cycles += 1
+        if out.tripped and not self._step_on_trip:
+            return
+        sim.apply(out)
+        sim.step()
 
     def output(self) -> StackOutput:
         """The last cycle's commands and estimates (copies)."""

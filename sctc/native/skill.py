@@ -182,6 +182,7 @@ class NativeRuntime:
                                         _ptr(prof) if prof.size else None):  # fmt: skip
                 raise NativeUnavailable(f"phase {ph.name!r}: a compiled function's signature")
         self.S = np.zeros(N_SLOTS)
+        self._S = _ptr(self.S)
         self.native_cycles = 0
         self.handed_back: collections.Counter[str] = collections.Counter()
         if nc is not None:
@@ -225,13 +226,13 @@ class NativeRuntime:
             code = self._run(
                 self._handle, rt.phase_index, n, 1 if begun else 0, self._cycle_step,
                 nc._handle, params.safety_force, 0 if st.safety.idle else 1,
-                nc._ramp, H_tar, F, hn, hg, len(st._hand_now), _ptr(S),
+                nc._ramp, H_tar, F, hn, hg, len(st._hand_now), self._S,
             )  # fmt: skip
         else:
             L = rt.layout
             self._F[:] = rt.P[L.wrench : L.wrench + 6]
             code = self._run(self._handle, rt.phase_index, n, 1 if begun else 0, None, None,
-                             0.0, 0, 0.0, None, F, None, None, 0, _ptr(S))  # fmt: skip
+                             0.0, 0, 0.0, None, F, None, None, 0, self._S)  # fmt: skip
         done = int(S[S_DONE])
         self.native_cycles += done
         if code != ALL_DONE:

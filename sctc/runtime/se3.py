@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 
@@ -65,6 +67,12 @@ def limit_step(
     A: np.ndarray, B: np.ndarray, max_lin: float, max_ang: float
 ) -> tuple[np.ndarray, bool]:
     """Move from ``A`` towards ``B`` by at most ``max_lin`` [m] and ``max_ang`` [rad]."""
+    # well inside both bounds (a 0.1 % margin over the exact test below): B, at a tenth of
+    # the cost (perception calls this for every object at 100 Hz)
+    dx, dy, dz = B[0, 3] - A[0, 3], B[1, 3] - A[1, 3], B[2, 3] - A[2, 3]
+    c = 0.5 * (float((A[:3, :3] * B[:3, :3]).sum()) - 1.0)  # cos of the rotation angle
+    if dx * dx + dy * dy + dz * dz <= (0.999 * max_lin) ** 2 and c >= math.cos(0.999 * max_ang):
+        return B, False
     d = difference(A, B)
     nl, na = float(np.linalg.norm(d[:3])), float(np.linalg.norm(d[3:]))
     scale = min(1.0, max_lin / nl if nl > 0 else 1.0, max_ang / na if na > 0 else 1.0)

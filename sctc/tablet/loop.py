@@ -79,12 +79,18 @@ class ControlLoop(threading.Thread):
                     time.sleep(0.05)
                     self._publish()
                     continue
-                for _ in range(CHUNK):
+                done = 0
+                while done < CHUNK:
                     t0 = time.perf_counter_ns()
-                    tb.cycle()
-                    self.cycle_ns.append(time.perf_counter_ns() - t0)
-                self.cycles += CHUNK
-                seg_cycles += CHUNK
+                    n = tb.advance(CHUNK - done)
+                    # a compiled stretch of n cycles: each counted at its share of the call
+                    per = (time.perf_counter_ns() - t0) // max(n, 1)
+                    self.cycle_ns.extend([per] * n)
+                    done += n
+                    if tb.robot is not robot:
+                        break
+                self.cycles += done
+                seg_cycles += done
                 now = time.perf_counter()
                 self._rt.append((now, self.cycles))
                 if now >= next_pub:

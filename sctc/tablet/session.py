@@ -390,11 +390,22 @@ class Tablet:
 
     def cycle(self) -> None:
         """One 1 ms control cycle of whatever runs."""
+        self.advance(1)
+
+    def advance(self, n: int) -> int:
+        """Up to ``n`` control cycles of whatever runs (an episode runs the compiled cycle
+        between its 100 Hz ticks); the number of cycles done."""
         r = self.robot
         if r is None:
-            return
-        if not r.step() and isinstance(r, Episode):
+            return 0
+        if not isinstance(r, Episode):
+            r.step()
+            return 1
+        k0 = r.k
+        alive = r.advance(n)
+        if not alive:
             self._end(r)
+        return max(1, r.k - k0)
 
     # ------------------------------------------------------------------ what the page shows
     def snapshot(self) -> dict:

@@ -10,8 +10,9 @@ from sctc.episode.episode import Episode
 from sctc.users import make_user
 
 
-def _run(native: bool) -> Episode:
-    ep = Episode("open_drawer", make_user("semg", 1), seed=1, max_time_s=7.0, native=native)
+def _run(native: bool, control: str = "shared", max_time_s: float = 7.0) -> Episode:
+    ep = Episode("open_drawer", make_user("semg", 1), control, seed=1, max_time_s=max_time_s,
+                 native=native)  # fmt: skip
     while ep.advance():
         pass
     return ep
@@ -30,3 +31,13 @@ def test_drawer_episode_compiled_equals_python():
     assert np.array_equal(a.sim.data.qpos, b.sim.data.qpos)
     assert np.array_equal(a.sim.data.qvel, b.sim.data.qvel)
     assert a.effort == b.effort and a.phase_time == b.phase_time and a.max_viol == b.max_viol
+
+
+def test_manual_episode_compiled_control_equals_python():
+    """Manual control: the mode mapping in Python, the control cycle compiled."""
+    a, b = _run(True, "manual", 4.0), _run(False, "manual", 4.0)
+    assert a._nc is not None and a._nc.native_cycles > 0.8 * a.k
+    assert a.rec.events == b.rec.events
+    for col, va in a.rec.rows.items():
+        assert np.array_equal(np.asarray(va), np.asarray(b.rec.rows[col]), equal_nan=True), col
+    assert np.array_equal(a.sim.data.qpos, b.sim.data.qpos)

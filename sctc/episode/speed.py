@@ -1,0 +1,108 @@
+"""How fast whole task episodes run (``sctc bench``'s headline): each bundled task with the
+sEMG user, as ``sctc run skills/<task>.sct --user semg --seed 1`` runs it.
+
+Each figure is a real-time factor (simulated over wall time) and a ratio to a bare
+``mj_step`` loop of the same model, measured in the same run: MuJoCo's state is copied at
+every simulated second of the episode and stepped on its own (controls held), so that the
+reference sees the episode's own contacts. For the kitchen the reference is the main model
+only; its liquid steps in a model of its own, on a second thread (``sctc.sim.liquid``).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import mujoco
+
+TASKS = ("open_drawer", "open_door", "pour_water")
+TARGETS = {"open_drawer": 20.0, "open_door": 20.0, "pour_water": 8.0}  # [x real time]
+_BARE_STEPS = 200  # mj_step calls per sampled state
+
+
+def _bare_step_s(model: mujoco.MjModel, states: list[mujoco.MjData]) -> float:
+    """Mean wall time [s] of one ``mj_step`` from the sampled states."""
+    total, n = 0.0, 0
+    for d0 in states:
+        d = mujoco.MjData(model)
+        mujoco.mj_copyData(d, model, d0)
+        t = time.perf_counter()
+        for _ in range(_BARE_STEPS):
+            mujoco.mj_step(model, d)
+        total += time.perf_counter() - t
+        n += _BARE_STEPS
+    return total / max(n, 1)
+
+
+def episode_speed(task: str, seed: int = 1, max_time_s: float | None = None,
+                  native: bool = True) -> dict:  # fmt: skip
+    """One episode of ``task`` with the sEMG user (``seed``): its speed and outcome."""
+    from sctc.episode.episode import Episode
+    from sctc.users import make_user
+
+    states: list[mujoco.MjData] = []
+    last = [-1.0]
+
+    def sample(t: float, sim) -> None:
+        if t - last[0] >= 1.0:
+            last[0] = t
+            d = mujoco.MjData(sim.model)
+            mujoco.mj_copyData(d, sim.model, sim.data)
+            states.append(d)
+
+    ep = Episode(task, make_user("semg", seed), seed=seed, max_time_s=max_time_s, hook=sample,
+                 native=native)  # fmt: skip
+    while ep.advance():
+        pass
+    res = ep.finish()
+    m = res.metrics
+    bare = _bare_step_s(ep.sim.model, states)
+    dt = ep.sim.dt
+    rtf = m["realtime_factor"]
+    nrt = ep._nrt
+    return {
+        "success": m["success"],
+        "reason": m["reason"],
+        "sim_time_s": m["sim_time_s"],
+        "wall_time_s": m["wall_time_s"],
+        "realtime_factor": rtf,
+        "bare_mj_step_us": round(bare * 1e6, 1),
+        "bare_realtime_factor": round(dt / bare, 2) if bare > 0 else None,
+        "share_of_bare": round(rtf * bare / dt, 3) if bare > 0 else None,
+        "cycle": "compiled" if nrt is not None else "python",
+        "compiled_share": round(nrt.native_cycles / max(ep.k, 1), 3) if nrt else 0.0,
+        "handed_back": dict(nrt.handed_back) if nrt else {},
+        "target": TARGETS.get(task),
+    }
+
+
+def episodes_section(quick: bool = False, progress: Callable[[str], None] | None = None,
+                     seed: int = 1) -> dict:  # fmt: skip
+    """Every bundled task's episode (``quick``: its first 3 simulated seconds)."""
+    out = {}
+    for task in TASKS:
+        if progress:
+            progress(f"episodes.{task}")
+        try:
+            out[task] = episode_speed(task, seed, 3.0 if quick else None)
+        except Exception as exc:  # noqa: BLE001 - a failing task is reported, not fatal
+            out[task] = {"error": f"{type(exc).__name__}: {exc}"}
+    return out
+
+
+def format_lines(section: dict, quick: bool) -> list[str]:
+    lines = []
+    for task, e in section.items():
+        if "error" in e:
+            lines.append(f"episodes.{task:12s} error: {e['error']}")
+            continue
+        goal = f" (target ≥ {e['target']:g}x)" if e.get("target") and not quick else ""
+        outcome = "success" if e["success"] else e["reason"]
+        lines.append(
+            f"episodes.{task:12s} {e['realtime_factor']:5.1f}x real time{goal}: "
+            f"{e['sim_time_s']:.1f} s simulated in {e['wall_time_s']:.1f} s, {outcome}; "
+            f"bare mj_step {e['bare_mj_step_us']:.0f} us = {e['bare_realtime_factor']:.1f}x, "
+            f"the episode at {100 * e['share_of_bare']:.0f} % of it; "
+            f"{100 * e['compiled_share']:.0f} % of cycles compiled ({e['cycle']})"
+        )
+    return lines
