@@ -89,6 +89,7 @@ def manifest(skill: CompiledSkill) -> dict:
                 "hessian": list(p.hessian),
                 "autos": [{"duration": a.duration, "s": list(a.s)} for a in p.autos],
                 "controller": p.controller,
+                "exits": list(p.exits),
                 "functions": {k: f"functions/{p.name}/{k}.casadi" for k in sorted(p.functions)},
             }
         )
@@ -256,6 +257,7 @@ def load(path: str | os.PathLike, use_c: bool = False) -> CompiledSkill:
                 initial=p["initial"],
                 terminal=p["terminal"],
                 controller=p["controller"],
+                exits=tuple(p.get("exits", ())),
             )
         )
     iface = m["interface"]

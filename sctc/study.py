@@ -69,9 +69,12 @@ def plan(
         raise ValueError(f"unknown control(s) {bad}: use {CONTROLS}")
     from sctc.users import PROFILES
 
-    bad = [p for p in profiles if p not in PROFILES]
+    bad = [p for p in profiles if p.removeprefix("generic:") not in PROFILES]
     if bad:
-        raise ValueError(f"unknown profile(s) {bad}: use {sorted(PROFILES)}")
+        raise ValueError(
+            f"unknown profile(s) {bad}: use {sorted(PROFILES)}, or generic:<profile> for the "
+            "generic user on every task"
+        )
     out = []
     for task in tasks:
         for control in controls:

@@ -118,8 +118,13 @@ def test_any_skill_runs_in_a_world_with_its_roles_bound_by_class(tmp_path):
     m = json.loads((out / "metrics.json").read_text())
     assert m["task"] == "reach_container" and m["success"] and m["reason"] == "success"
     assert 3.0 <= m["completion_time_s"] <= 3.4  # the press, not a timeout
-    r = _sctc("run", str(skill), "--world", "kitchen", "--bind", "cup=mug", "--user", "semg")
-    assert r.returncode == 1 and "replay:FILE" in r.stderr  # no simulated user knows it yet
+    # the generic simulated user pursues the new skill's own goal: no task-specific code
+    out = tmp_path / "semg"
+    r = _sctc("run", str(skill), "--world", "kitchen", "--bind", "cup=mug", "--user", "semg",
+              "--seed", "0", "--out", str(out))  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["success"] and m["reason"] == "success" and m["safety_trips"] == 0
     r = _sctc("run", str(skill), "--user", "semg")
     assert r.returncode == 1 and "--world FILE" in r.stderr
 

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 
 from sctc import ir
+from sctc.codegen.goals import phase_exits
 from sctc.codegen.layout import ParamLayout
 from sctc.codegen.lower import BUILTIN_ROLES, LoweringError
 from sctc.codegen.phase import PhaseFunctions, PoseWeights, RowInfo, compile_phase
@@ -29,6 +30,8 @@ class CompiledPhase:
     initial: bool
     terminal: str | None
     controller: dict = field(default_factory=dict)
+    # the exits as a user reads them (sctc.codegen.goals): JSON, per transition
+    exits: tuple[dict, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -109,7 +112,8 @@ def compile_skill(
         n_auto=max((len(p.auto) for p in skill.phases), default=0),
     )
     phases = []
-    for p in skill.phases:
+    exits = phase_exits(skill)
+    for p, ex in zip(skill.phases, exits):
         pf: PhaseFunctions = compile_phase(p, layout, skill.interface, weights)
         phases.append(
             CompiledPhase(
@@ -127,6 +131,7 @@ def compile_skill(
                 initial=p.initial,
                 terminal=p.terminal,
                 controller=_jsonable(dataclasses.asdict(p.controller)),
+                exits=ex,
             )
         )
     return CompiledSkill(

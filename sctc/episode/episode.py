@@ -27,6 +27,7 @@ from sctc.diagnostics import has_errors, read_sources, render_text, sort_key
 from sctc.episode.manual import MODES, ManualConfig, ManualControl
 from sctc.episode.mapping import phase_mapping
 from sctc.episode.observation import Command, Observation, User
+from sctc.episode.outcomes import seen_outcomes
 from sctc.episode.params import controller_params
 from sctc.episode.perception import Perception, pose_errors, pose_matrix
 from sctc.episode.record import Recorder
@@ -339,10 +340,12 @@ class Episode:
         else:
             mapping = self.manual_ctl.mapping(state.H_chair)
             H_obs = self.manual_ctl.H.copy()
+        exits = self.rt.skill.phases[self.rt.phase_index].exits if self.rt is not None else ()
         return Observation(self.time, self.phase, self.phase_names, self.terminal, self.frames,
                            self.liquid, H_obs, mapping,
                            bool(self.out is not None and self.out.tripped), self.task.name,
-                           self.control)  # fmt: skip
+                           self.control, exits, self.inst_of,
+                           seen_outcomes(self.crit, self.sim, self.liquid))  # fmt: skip
 
     # ------------------------------------------------------------------ the cycle
     def step(self) -> bool:

@@ -29,6 +29,13 @@ class Observation(NamedTuple):
     safety_tripped: bool
     task: str
     control: str  # "shared" or "manual"
+    # the phase's exits as the tablet states them (sctc.codegen.goals), shared control only
+    exits: tuple[dict, ...] = ()
+    roles: dict[str, str] = {}  # noqa: RUF012 - skill role -> the world's instance
+    # the task's declared outcomes as a person sees them: {"kind": "joint" | "offset" |
+    # "liquid", "value", "goal", "done", ...} (joint: "type", "axis", "anchor"; offset:
+    # "direction"), values in [m], [rad] or a fraction
+    outcomes: tuple[dict, ...] = ()
 
 
 class Command(NamedTuple):

@@ -184,3 +184,34 @@ class Outcomes:
 
     def values(self, sim: Simulation) -> list[float]:
         return [o.value(sim) for o in self.items]
+
+
+def seen_outcomes(crit, sim: Simulation, liquid: dict | None = None) -> tuple[dict, ...]:
+    """The declared outcomes as a person in the scene sees them (for the simulated user):
+    how far each is, its goal, whether it has held, and which way it is reached."""
+    items = getattr(crit, "items", None)
+    if not items:
+        return ()
+    held = getattr(crit, "_held", [False] * len(items))
+    out = []
+    for o, h in zip(items, held):
+        if isinstance(o, JointOpen):
+            m, d = sim.model, sim.data
+            j = m.joint(o.joint).id
+            kind = "hinge" if m.jnt_type[j] == 3 else "slide"
+            out.append({"kind": "joint", "value": o.value(sim), "goal": o.at_least, "done": h,
+                        "type": kind, "axis": d.xaxis[j].tolist(),
+                        "anchor": d.xanchor[j].tolist(),
+                        "direction": d.xaxis[j].tolist()})  # fmt: skip
+        elif isinstance(o, OffsetPast):
+            f = sim.frames()
+            out.append({"kind": "offset", "value": o.value(sim), "goal": o.at_least, "done": h,
+                        "direction": f[o.ref][:3, AXES[o.axis]].tolist()})  # fmt: skip
+        elif isinstance(o, LiquidIn):
+            v = (liquid or {}).get("in_target")
+            sp = (liquid or {}).get("spilled")
+            out.append({"kind": "liquid", "value": float(v) if v is not None else 0.0,
+                        "goal": o.fraction, "done": h, "source": o.source.instance,
+                        "target": o.target.instance,
+                        "spilled": float(sp) if sp is not None else 0.0})  # fmt: skip
+    return tuple(out)

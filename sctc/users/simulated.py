@@ -86,8 +86,10 @@ class SimulatedUser:
     and drives the same wanted motion through the mode's mapping.
     """
 
-    def __init__(self, profile: Profile, seed: int = 0, n_channels: int = 3) -> None:
+    def __init__(self, profile: Profile, seed: int = 0, n_channels: int = 3,
+                 generic: bool = False) -> None:  # fmt: skip
         self.profile = profile
+        self.generic = generic  # the generic user (sctc.users.goal) even for a known task
         self.n = n_channels
         self.seed = seed
         self.reset(seed, "pour_water", "shared")
@@ -98,7 +100,7 @@ class SimulatedUser:
         self.seed, self.task, self.control = int(seed), task, control
         rng = np.random.default_rng([self.seed, 0x5C7C])
         self.device = InputModel(self.profile, self.n, rng)
-        self.intent: TaskIntent = make_intent(task)
+        self.intent: TaskIntent = make_intent(task, getattr(self, "generic", False), control)
         p = self.profile
         self.trigger = _Trigger(p.trigger_delay_s, p.trigger_hold_s, p.trigger_miss, rng)
         self.manual = _Manual()

@@ -1,4 +1,5 @@
-"""The tasks simulated users know: a fresh intent per episode."""
+"""A fresh intent per episode: the generic user under shared control, and under manual
+control (which has no skill phases to read) the task-specific users of the bundled tasks."""
 
 from __future__ import annotations
 
@@ -13,12 +14,12 @@ INTENTS: dict[str, type] = {
 }
 
 
-def make_intent(task: str) -> TaskIntent:
-    """A fresh intent for ``task``; ``KeyError`` lists the tasks simulated users know."""
-    try:
-        return INTENTS[task]()
-    except KeyError:
-        raise KeyError(
-            f"simulated users know no task {task!r}, only {', '.join(sorted(INTENTS))}; "
-            "drive another skill with --user replay:FILE (a recorded input CSV) or a device"
-        ) from None
+def make_intent(task: str, generic: bool = False, control: str = "shared") -> TaskIntent:
+    """A fresh intent for ``task``: under shared control (or with ``generic``) the generic
+    user's (``sctc.users.goal``), which reads the skill's phases; under manual control,
+    which has no phases to read, the task's own (``INTENTS``)."""
+    if generic or control == "shared" or task not in INTENTS:
+        from sctc.users.goal import GoalIntent
+
+        return GoalIntent()
+    return INTENTS[task]()

@@ -66,9 +66,14 @@ class PourLoop:
         frames["mug.origin"] = self.mug
         frames["ee.tcp"] = H
         frames["wheelchair.origin"] = np.eye(4)
+        outcome = {"kind": "liquid", "value": self.liquid["in_target"], "goal": 0.8,
+                   "done": False, "source": "thermos", "target": "mug",
+                   "spilled": self.liquid["spilled"]}  # fmt: skip
         return Observation(
             self.t, self.rt.phase, tuple(p.name for p in self.rt.skill.phases), None, frames,
             dict(self.liquid), H, phase_mapping(self.rt), False, "pour_water", control,
+            self.rt.skill.phases[self.rt.phase_index].exits,
+            {"grasped": "thermos", "target": "mug"}, (outcome,),
         )  # fmt: skip
 
     def step(self, cmd, cycles: int = 10):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from harness import ManualPourLoop, PourLoop
+from harness import ManualPourLoop, PourLoop, compiled
 
 from sctc.episode.observation import Observation
 from sctc.users import SPACEMOUSE, Intent, SimulatedUser, make_user
@@ -71,14 +71,22 @@ def test_shared_pour_reaches_pour_and_triggers_only_when_full(profile):
 
 
 def test_no_trigger_while_the_mug_stays_empty():
+    """Nothing pours: the generic user tries the pour's channels, and presses only once no
+    channel helps any more (the template allows no more tilt), never before."""
     loop = PourLoop()
     user = make_user("spacemouse", 0)
     user.reset(0, "pour_water", "shared")
-    user.intent.stall_s = 1e9
-    for _ in range(1500):
-        cmd = user.act(loop.observe())
-        assert not cmd.trigger
-        loop.step(cmd)
+    pressed = False
+    for _ in range(3000):
+        obs = loop.observe()
+        cmd = user.act(obs)
+        if cmd.trigger:
+            assert obs.phase == "pour" and user.intent._exhausted
+            pressed = True
+        r = loop.step(cmd)
+        if r.terminal:
+            break
+    assert pressed
 
 
 def test_manual_pour_switches_modes_to_correct_the_tip():
@@ -118,7 +126,10 @@ def _drawer_obs(ee: np.ndarray, opened: float, phase: str, t: float = 0.0) -> Ob
     M[:3, :3] = np.eye(3) * 0.08
     frames = {"drawer.origin": origin, "drawer.grasp": grasp, "ee.tcp": ee,
               "wheelchair.origin": np.eye(4)}  # fmt: skip
-    return Observation(t, phase, (), None, frames, None, ee, M, False, "open_drawer", "shared")
+    sk = compiled("open_drawer")
+    exits = sk.phases[sk.phase_index(phase)].exits
+    return Observation(t, phase, (), None, frames, None, ee, M, False, "open_drawer", "shared",
+                       exits, {"drawer": "drawer"})  # fmt: skip
 
 
 def test_drawer_trigger_only_at_the_handle_and_when_open():

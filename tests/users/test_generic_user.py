@@ -1,0 +1,61 @@
+"""The generic simulated user pursues any skill's goal from the phase's exits, as the tablet
+states them (sctc.codegen.goals), and the task's declared outcomes: no task-specific code."""
+
+from __future__ import annotations
+
+from sctc import ir
+from sctc.codegen.goals import _dnf, phase_exits, steps_to_success
+from sctc.episode.episode import Episode
+from sctc.frontend import check_file
+from sctc.objects.db import load_db
+from sctc.paths import skills_dir
+from sctc.users import make_user
+from sctc.users.goal import GoalIntent
+
+
+def test_exits_of_the_drawer_skill():
+    skill = check_file(skills_dir() / "open_drawer.sct", load_db()).skill
+    assert steps_to_success(skill) == {"done": 0, "release": 1, "pull": 2, "grasp": 3,
+                                       "approach": 4}  # fmt: skip
+    ex = dict(zip([p.name for p in skill.phases], phase_exits(skill)))
+    (to_grasp,) = ex["approach"]
+    assert to_grasp["target"] == "grasp" and to_grasp["steps"] == 3
+    (alt,) = to_grasp["alternatives"]
+    kinds = sorted(c["kind"] for c in alt)
+    assert kinds == ["compare", "trigger"]
+    dist = next(c for c in alt if c["kind"] == "compare")
+    assert dist["op"] == "<" and abs(dist["value"] - 0.05) < 1e-12
+    assert dist["expr"]["kind"] == "distance" and dist["expr"]["b"]["role"] == "drawer"
+    back = next(e for e in ex["grasp"] if e["target"] == "approach")
+    assert back["steps"] == 4
+    assert {"kind": "grasped", "role": "drawer", "grasped": True, "negated": True} in (
+        back["alternatives"][0]
+    )
+
+
+def test_guards_become_alternatives():
+    t = ir.Trigger()
+    near = ir.Compare(ir.TimeInPhase(), "<", 1.0)
+    g = ir.Not(ir.And((t, ir.Or((near, ir.AutoDone())))))
+    alts = _dnf(g)  # not (t and (near or done)) == (not t) or (not near and not done)
+    assert [sorted(c["kind"] for c in a) for a in alts] == [["trigger"], ["auto_done",
+                                                                        "compare"]]  # fmt: skip
+    assert all(c.get("negated") for a in alts for c in a)
+
+
+def test_unknown_tasks_get_the_generic_user():
+    from sctc.users.tasks import make_intent
+
+    assert isinstance(make_intent("wipe_the_table"), GoalIntent)
+    assert isinstance(make_intent("open_drawer"), GoalIntent)  # shared control: generic
+    assert not isinstance(make_intent("open_drawer", control="manual"), GoalIntent)
+
+
+def test_generic_user_opens_the_drawer():
+    ep = Episode("open_drawer", make_user("generic:semg", 0), seed=0)
+    assert isinstance(ep.user.intent, GoalIntent)
+    while ep.advance():
+        pass
+    res = ep.finish()
+    assert res.success, res.metrics
+    assert {"grasp", "pull"} <= set(res.metrics["phases_visited"])
