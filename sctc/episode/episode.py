@@ -345,7 +345,8 @@ class Episode:
                            self.liquid, H_obs, mapping,
                            bool(self.out is not None and self.out.tripped), self.task.name,
                            self.control, exits, self.inst_of,
-                           seen_outcomes(self.crit, self.sim, self.liquid))  # fmt: skip
+                           seen_outcomes(self.crit, self.sim, self.liquid,
+                                         self.frames))  # fmt: skip
 
     # ------------------------------------------------------------------ the cycle
     def step(self) -> bool:

@@ -126,7 +126,10 @@ class OffsetPast:
                 raise ValueError(f"the scene has no frame `{site}`")
 
     def value(self, sim: Simulation) -> float:
-        f = sim.frames()
+        return self.value_in(sim.frames())
+
+    def value_in(self, f: dict[str, np.ndarray]) -> float:
+        """The offset [m] in the frames ``f`` (``Simulation.frames()``)."""
         H, p = f[self.ref], f[self.of][:3, 3]
         return float((p - H[:3, 3]) @ H[:3, AXES[self.axis]])
 
@@ -186,9 +189,11 @@ class Outcomes:
         return [o.value(sim) for o in self.items]
 
 
-def seen_outcomes(crit, sim: Simulation, liquid: dict | None = None) -> tuple[dict, ...]:
+def seen_outcomes(crit, sim: Simulation, liquid: dict | None = None,
+                  frames: dict[str, np.ndarray] | None = None) -> tuple[dict, ...]:  # fmt: skip
     """The declared outcomes as a person in the scene sees them (for the simulated user):
-    how far each is, its goal, whether it has held, and which way it is reached."""
+    how far each is, its goal, whether it has held, and which way it is reached.
+    ``frames``: the scene's frames now (``sim.frames()``, read if not given)."""
     items = getattr(crit, "items", None)
     if not items:
         return ()
@@ -204,9 +209,9 @@ def seen_outcomes(crit, sim: Simulation, liquid: dict | None = None) -> tuple[di
                         "anchor": d.xanchor[j].tolist(),
                         "direction": d.xaxis[j].tolist()})  # fmt: skip
         elif isinstance(o, OffsetPast):
-            f = sim.frames()
-            out.append({"kind": "offset", "value": o.value(sim), "goal": o.at_least, "done": h,
-                        "direction": f[o.ref][:3, AXES[o.axis]].tolist()})  # fmt: skip
+            f = frames if frames is not None else sim.frames()
+            out.append({"kind": "offset", "value": o.value_in(f), "goal": o.at_least,
+                        "done": h, "direction": f[o.ref][:3, AXES[o.axis]].tolist()})  # fmt: skip
         elif isinstance(o, LiquidIn):
             v = (liquid or {}).get("in_target")
             sp = (liquid or {}).get("spilled")

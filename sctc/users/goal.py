@@ -34,8 +34,18 @@ AXES = {"x": 0, "y": 1, "z": 2}
 _WAIT = ("grasped", "auto_done")
 
 
+_POSES: dict[tuple, np.ndarray] = {}
+
+
 def _pose(off) -> np.ndarray:
-    return euler_pose(off[0], off[1]) if off else np.eye(4)
+    """The 4x4 of a JSON offset ``[xyz, rpy]`` (cached: the skill's offsets are few)."""
+    if not off:
+        return np.eye(4)
+    key = (*off[0], *off[1])
+    H = _POSES.get(key)
+    if H is None:
+        H = _POSES[key] = euler_pose(off[0], off[1])
+    return H
 
 
 class View:
@@ -43,6 +53,15 @@ class View:
 
     def __init__(self, obs) -> None:
         self.frames, self.roles = obs.frames, dict(getattr(obs, "roles", {}) or {})
+        self._seen: dict[int, np.ndarray | None] = {}  # this tick's frames, by description
+
+    def frame(self, F: dict | None) -> np.ndarray | None:
+        if F is None:
+            return None
+        key = id(F)
+        if key not in self._seen:
+            self._seen[key] = self._frame(F)
+        return self._seen[key]
 
     def origin(self, role: str) -> np.ndarray | None:
         if role == "world":
@@ -51,9 +70,7 @@ class View:
         f = self.frames.get(f"{inst}.origin")
         return None if f is None else np.asarray(f, dtype=float)
 
-    def frame(self, F: dict | None) -> np.ndarray | None:
-        if F is None:
-            return None
+    def _frame(self, F: dict) -> np.ndarray | None:
         k = F.get("kind")
         if k == "world":
             base = self.origin(F["role"])
