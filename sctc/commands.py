@@ -336,7 +336,8 @@ def register(sub) -> None:
     c.add_argument(
         "--user",
         default="spacemouse",
-        help="spacemouse, semg, replay:FILE, device:spacemouse or device:gamepad",
+        help="spacemouse or semg (a simulated user: the generic one under shared control), "
+        "generic:spacemouse, generic:semg, replay:FILE, device:spacemouse or device:gamepad",
     )
     c.add_argument("--control", choices=("shared", "manual"), default="shared")
     c.add_argument("--seed", type=int, default=0)
@@ -358,7 +359,9 @@ def register(sub) -> None:
 
     c = sub.add_parser("study", help="the pilot study in simulation: shared vs manual control")
     c.add_argument("--trials", type=int, default=3)
-    c.add_argument("--profiles", default="spacemouse", help="comma-separated: spacemouse,semg")
+    c.add_argument("--profiles", default="spacemouse",
+                   help="comma-separated: spacemouse,semg (generic:PROFILE: the generic user "
+                   "under manual control too)")  # fmt: skip
     c.add_argument("--tasks", help="comma-separated (default: all three)")
     c.add_argument("--controls", default="shared,manual")
     c.add_argument("--workers", type=int, default=2)
