@@ -116,7 +116,7 @@ def _world_task(skill, path: Path, world: str | None, binds: list[str]):
                 )
             )
         else:
-            binding = bind_roles(skill, wfile, db, chosen)
+            binding = bind_roles(skill, wfile, wfile.db or db, chosen)
             diags += list(binding.diagnostics)
     if wfile is None or has_errors(diags):
         text = render_text(sorted(diags, key=sort_key), read_sources(diags)).rstrip()
@@ -362,7 +362,7 @@ def register(sub) -> None:
     c.add_argument("--profiles", default="spacemouse",
                    help="comma-separated: spacemouse,semg (generic:PROFILE: the generic user "
                    "under manual control too)")  # fmt: skip
-    c.add_argument("--tasks", help="comma-separated (default: all three)")
+    c.add_argument("--tasks", help="comma-separated (default: the paper's three)")
     c.add_argument("--controls", default="shared,manual")
     c.add_argument("--workers", type=int, default=2)
     c.add_argument("--seed", type=int, default=0)

@@ -44,9 +44,13 @@ SCENES: tuple[str, ...] = ("edan", "kitchen", "drawer", "door")
 
 
 def scene_path(name: str) -> Path:
-    """MJCF file of scene ``name`` (``edan`` is the robot alone on a floor)."""
+    """MJCF file of scene ``name`` (``edan`` is the robot alone on a floor), or ``name``
+    itself when it is the path of an MJCF file (a world's own base scene, which includes
+    ``edan/scene.xml``)."""
     if name not in SCENES:
-        raise KeyError(f"unknown scene {name!r}: use one of {SCENES}")
+        if name.endswith(".xml") and Path(name).is_file():
+            return Path(name)
+        raise KeyError(f"unknown scene {name!r}: use one of {SCENES} or an MJCF file")
     if name == "edan":
         return models_dir() / "edan" / "scene.xml"
     return models_dir() / "scenes" / f"{name}.xml"

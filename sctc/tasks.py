@@ -75,6 +75,7 @@ def available_tasks(
     """The tasks of ``world``: each skill (by default every skill on the search path) with
     each way its parameters bind to distinct instances."""
     out = []
+    db = world.db or db  # the instances' own classes (their ``params``)
     for path in skill_files if skill_files is not None else search_path_skills():
         res = check_file(path, db, run_lint=False)
         if res.skill is None:

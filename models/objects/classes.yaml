@@ -28,6 +28,7 @@ container:
 bottle:
   is: container
   doc: A container with a narrow opening, grasped around its body and tilted to pour.
+  model: {builder: bottle}  # where a world builds one (the kitchen's thermos is its own)
   properties: {height: 25 cm, radius: 4 cm, inner_radius: 3.4 cm, mass: 0.8 kg}
   frames:
     opening: {xyz: [0, 0, 0.25]}
@@ -46,6 +47,7 @@ thermos:
 mug:
   is: container
   doc: An open cup, the pouring target (sites of models/scenes/kitchen.xml).
+  model: {builder: cup}
   properties: {height: 10 cm, radius: 4 cm, inner_radius: 3.5 cm, mass: 0.3 kg}
   frames:
     opening: {xyz: [0, 0, 0.10]}
@@ -63,6 +65,7 @@ drawer:
   doc: A drawer on a slide; origin on the floor under the closed drawer's front face, x out of
     the cabinet (the way it opens), z up. The frames move with the drawer (sites of
     models/scenes/drawer.xml); `grasp` has z into the cabinet, for a palm facing the handle.
+  model: {builder: cabinet}  # the cabinet the drawer slides out of, built where a world asks
   properties: {travel: 35 cm}
   frames:
     handle: {xyz: [0.05, 0, 0.68]}
@@ -73,6 +76,7 @@ door:
   doc: A hinged door leaf that opens away from the approach side; origin on the hinge axis at
     floor level, x normal to the closed leaf pointing the way it opens, y along the leaf from
     the hinge to its free edge, z up. It turns with the leaf (sites of models/scenes/door.xml).
+  model: {builder: door}
   properties:
     width: 74.4 cm
     height: 2 m
@@ -87,6 +91,7 @@ doorway:
   doc: The opening a door closes; origin on the hinge axis at floor level, x the passage
     direction, y along the opening away from the hinge, z up (the closed door's frame). It does
     not move.
+  model: {builder: doorway}
   properties: {width: 76 cm}
   frames:
     passage: {xyz: [-0.02, 0.38, 0]}

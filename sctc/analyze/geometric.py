@@ -102,10 +102,10 @@ def _base_world(skill: ir.Skill) -> dict:
     base = default_world(skill)
     db = load_db()
     for path in sorted((models_dir() / "worlds").glob("*.yaml")):
-        world, diags = load_world(str(path), db)
+        world, diags = load_world(str(path), db, models=False)  # poses only: no MuJoCo
         if world is None:
             continue
-        tasks = bindings(skill, world, db)
+        tasks = bindings(skill, world, world.db or db)
         if not tasks:
             continue
         held = {p.name for p in skill.parameters if p.in_hand}
@@ -121,7 +121,8 @@ def _base_world(skill: ir.Skill) -> dict:
             T[2, 3] -= 0.05
             objects[role] = T
             grasps[role] = np.linalg.inv(ee) @ T
-        classes = {role: world.instance(inst).cls for role, inst in tasks[0].binding}
+        # the classes as written: an instance's own sizes would need the world's database
+        classes = {role: world.instance(inst).written_cls for role, inst in tasks[0].binding}
         return {
             "ee": ee,
             "objects": objects,

@@ -53,6 +53,7 @@ from sctc.objects.world import load_world
 from sctc.paths import skills_dir
 from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World, bind
 from sctc.sim import Simulation, SimulationWarning, is_held
+from sctc.sim.build import scene_source
 
 _LOG = logging.getLogger("sctc.episode")
 CONTROLS = ("shared", "manual")
@@ -160,6 +161,44 @@ def _native_runtime(rt, sim, stack):
         return None
 
 
+class StartPlan(NamedTuple):
+    """How an episode starts: ``kind`` (home, before, in_hand), the ``instance`` the hand is
+    before or holds, ``back`` [m], the arm posture ``arm_q`` [rad] (None: home), and the
+    roles held from the start."""
+
+    kind: str
+    instance: str | None
+    back: float
+    arm_q: tuple[float, ...] | None
+    held: tuple[str, ...]
+
+
+def start_plan(task: TaskSpec, world: WorldFile) -> StartPlan:
+    """The task's own start, or, when it sets none, the world's ``start``."""
+    binding = dict(task.binding)
+    ws = world.start
+    if not task.start_explicit and ws is not None:
+        role_of = {i: r for r, i in task.binding}
+        if ws.kind == "in_hand":
+            role = role_of.get(ws.instance or "")
+            if role is None:
+                raise EpisodeError(
+                    f"the world starts with `{ws.instance}` in the hand, which the skill does "
+                    f"not use (its roles: {', '.join(binding)}); bind it, or start otherwise"
+                )
+            return StartPlan("in_hand", ws.instance, ws.back, None, (role,))
+        if ws.kind == "before":
+            return StartPlan("before", ws.instance, ws.back, None, ())
+        return StartPlan("home", None, ws.back, ws.arm_q, ())
+    if task.start == "in_hand":
+        held = tuple(task.in_hand)
+        return StartPlan("in_hand", binding[held[0]], task.start_back, None, held)
+    if task.start == "before":
+        role = task.start_role or task.binding[0][0]
+        return StartPlan("before", binding[role], task.start_back, None, ())
+    return StartPlan("home", None, task.start_back, task.arm_q, ())
+
+
 def _placements(world: WorldFile) -> dict[str, np.ndarray]:
     out = {i.name: pose_matrix(i.pose) for i in world.instances}
     out["wheelchair"] = pose_matrix(world.wheelchair)
@@ -203,13 +242,13 @@ class Episode:
         self.out_dir = Path(out_dir) if out_dir is not None else None
         self.progress_cb, self.hook, self.settle_s = progress, hook, settle_s
         self.pose_error = pose_error
-        db = load_db()
-        wfile, diags = load_world(world or task.world, db)
+        wfile, diags = load_world(world or task.world, load_db())
         if wfile is None or has_errors(diags):
             raise EpisodeError(
                 f"world {world or task.world!r} does not load:\n"
                 + render_text(sorted(diags, key=sort_key), read_sources(diags)).rstrip()
             )
+        db = wfile.db or load_db()  # with the instances' own classes (their ``params``)
         missing = [i for _, i in task.binding if i not in {x.name for x in wfile.instances}]
         if missing:
             raise EpisodeError(f"world {wfile.path} has no instances {missing}; add them")
@@ -222,15 +261,14 @@ class Episode:
         if vary_seed is not None:  # the task's placement ranges, drawn from the seed
             self.offsets = draw(task.vary, vary_seed)
             placements = apply_offsets(placements, self.offsets)
-        scene = wfile.scene or task.scene
-        if task.start == "in_hand":
-            held_inst = dict(task.binding)[task.in_hand[0]]
-            sim, stack = start_in_hand(scene, placements, held_inst)
-        elif task.start == "before":
-            inst = dict(task.binding)[task.binding[0][0]]
-            sim, stack = start_before(scene, placements, inst, task.start_back)
+        scene = scene_source(wfile)
+        plan = start_plan(task, wfile)
+        if plan.kind == "in_hand":
+            sim, stack = start_in_hand(scene, placements, plan.instance)
+        elif plan.kind == "before":
+            sim, stack = start_before(scene, placements, plan.instance, plan.back)
         else:
-            sim, stack = start_at_home(scene, placements, task.arm_q)
+            sim, stack = start_at_home(scene, placements, plan.arm_q)
         self.sim, self.stack = sim, stack
         self._n_safety0 = len(stack.safety.events)
         stack.reset_safety()
@@ -241,7 +279,7 @@ class Episode:
             pose_errors(self.roles, pose_error[0], pose_error[1], seed) if any(pose_error) else None
         )
         self.percept = Perception(db, dict(task.binding), classes, dict(task.tracked), errs)
-        self.held = tuple(task.in_hand)
+        self.held = plan.held
         self.inst_of = dict(task.binding)
         self.timeout = float(max_time_s if max_time_s is not None else task.timeout_s)
         self.dt = dt = sim.dt
@@ -289,9 +327,8 @@ class Episode:
         self._settle_until: float | None = None
         self.terminal: str | None = None
         # the hand as the start left it: holding the object of an in-hand start
-        held = dict(task.binding).get(task.in_hand[0]) if task.in_hand else None
         self._hand_kept = (
-            dataclasses.replace(POWER_GRASP, grasp=task.in_hand[0]) if held else HandCommand()
+            dataclasses.replace(POWER_GRASP, grasp=plan.held[0]) if plan.held else HandCommand()
         )
         self._kept_cache: dict = {}
         self._t0_sim = sim.time

@@ -233,7 +233,7 @@ def parse_task(
                            root.span))  # fmt: skip
         return None, diags
     skill = _skill_path(str(sk.value), Path(path))
-    world, wd = load_world(str(wv.value), db)
+    world, wd = load_world(str(wv.value), db, near=Path(path).resolve().parent)
     diags += wd
     if world is None or world.scene is None:
         if world is not None:
@@ -257,11 +257,11 @@ def parse_task(
         if res.skill is None:
             diags.append(error("task-skill", f"the skill {skill} does not compile", sk.span))
             return None, diags
-        b = bind_roles(res.skill, world, db)
+        b = bind_roles(res.skill, world, world.db or db)
         diags += list(b.diagnostics)
         bind = dict(b.roles)
-    ctx = _Ctx(path, world, db, bind, diags)
-    start, in_hand, back = "home", (), 0.15
+    ctx = _Ctx(path, world, world.db or db, bind, diags)
+    start, in_hand, back, start_role = "home", (), 0.15, None
     st = root.get("start")
     if st is not None and st.value not in (None, "home"):
         if not st.is_map or len(st.keys) == 0:
@@ -273,12 +273,7 @@ def parse_task(
         elif st.get("before") is not None:
             role = st.get("before")
             if ctx.instance(str(role.value), role.span):
-                start = "before"
-                in_hand = ()
-                # start_before turns the hand towards the first bound role
-                if next(iter(bind), None) != str(role.value):
-                    ctx.err("task-value", "start.before must name the skill's first role",
-                            role.span)  # fmt: skip
+                start, in_hand, start_role = "before", (), str(role.value)
             b = st.get("back")
             if b is not None:
                 back = ctx.quantity(b, U.LENGTH, "start.back") or back
@@ -322,6 +317,8 @@ def parse_task(
             in_hand=in_hand,
             tracked=tracked,
             start_back=back,
+            start_role=start_role,
+            start_explicit=st is not None,
             safety_force=float(safety or 40.0),
             liquid=crit.liquid is not None,
             vary=vary,

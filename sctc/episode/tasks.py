@@ -58,6 +58,8 @@ class TaskSpec:
     safety_force: float = 40.0
     liquid: bool = False
     vary: tuple[VaryGroup, ...] = ()  # placement ranges for varied trials (sctc.episode.vary)
+    start_role: str | None = None  # the role a "before" start turns to (None: the first)
+    start_explicit: bool = False  # the task sets its start; else the world's ``start`` holds
 
     @property
     def roles(self) -> dict[str, str]:
@@ -98,4 +100,5 @@ def task_for_world(
         timeout_s=timeout_s,
         start="in_hand" if held else "home",
         in_hand=held[:1],
+        start_explicit=bool(held),
     )

@@ -20,13 +20,14 @@ from pathlib import Path
 from sctc.analyze import units as U
 from sctc.diagnostics import Diagnostic, did_you_mean, error
 from sctc.ir import IDENTITY, Pose, Span
-from sctc.located_yaml import LV, YamlError, load_located, numbers, unknown_keys
+from sctc.located_yaml import LV, YamlError, load_located, unknown_keys
+from sctc.objects.expr import ExprError, Quantity, coordinate
 from sctc.paths import models_dir
 
 # names a property may not take: they already mean something after `role.`
 RESERVED = frozenset({"x", "y", "z", "roll", "pitch", "yaw", "alpha", "beta", "gamma",
                       "position", "orientation"})  # fmt: skip
-CLASS_KEYS = ("is", "doc", "frames", "properties")
+CLASS_KEYS = ("is", "doc", "frames", "properties", "model")
 _QUANTITY = re.compile(r"^\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*([A-Za-z*/]*)\s*$")
 
 
@@ -42,12 +43,31 @@ class ObjectDBError(ValueError):
 
 @dataclass(frozen=True)
 class FrameSpec:
-    """A class frame: a constant offset from the object origin, or a derived facing frame."""
+    """A class frame: a constant offset from the object origin, or a derived facing frame.
+
+    ``raw`` keeps the six coordinates as written (x, y, z [m], roll, pitch, yaw [rad]) when
+    any is an expression of the class's properties (``height / 2``); ``offset`` is then
+    evaluated for the class that uses the frame (a subclass's or an instance's sizes).
+    ``on`` (written ``part:``) names the part of the object's model the frame rides on (a
+    door's ``leaf``); None is the model's default part."""
 
     name: str
     offset: Pose = IDENTITY
     facing_body: str | None = None  # frame of the same object
     facing_toward: tuple[str, str] | None = None  # (role, frame); role "goal" = skill target
+    raw: tuple[object, ...] | None = None
+    on: str | None = None
+    span: Span | None = None
+
+
+@dataclass(frozen=True)
+class ModelSpec:
+    """A class's physical model: a parametric ``builder`` (sctc.objects.models) or an MJCF
+    file (``mjcf``, an absolute path) whose first body is the object."""
+
+    builder: str | None = None
+    mjcf: str | None = None
+    span: Span | None = None
 
 
 @dataclass(frozen=True)
@@ -69,11 +89,13 @@ class ClassInfo:
     frames: tuple[FrameSpec, ...] = ()
     properties: tuple[Property, ...] = ()
     span: Span | None = None  # where the class is defined
+    model: ModelSpec | None = None
 
 
 @dataclass(frozen=True)
 class ObjectDB:
     classes: tuple[ClassInfo, ...] = field(default=())
+    _cache: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     def _get(self, name: str) -> ClassInfo | None:
         for c in self.classes:
@@ -104,14 +126,47 @@ class ObjectDB:
         return base in self.ancestry(cls)
 
     def frames(self, name: str) -> dict[str, FrameSpec]:
-        """All frames of a class, inherited ones overridden by the subclass's."""
+        """All frames of a class, inherited ones overridden by the subclass's; frames written
+        with property expressions are evaluated with this class's properties."""
+        key = ("frames", name)
+        if key in self._cache:
+            return dict(self._cache[key])
         out: dict[str, FrameSpec] = {}
         for c in reversed(self.ancestry(name)):
             info = self._get(c)
             assert info is not None
             for f in info.frames:
                 out[f.name] = f
-        return out
+        props = None
+        for fname, f in out.items():
+            if f.raw is not None:
+                props = props if props is not None else self.quantities(name)
+                try:
+                    out[fname] = _evaluated(f, props)
+                except ExprError:
+                    pass  # reported by ``check_frames`` where the class is loaded
+        self._cache[key] = out
+        return dict(out)
+
+    def quantities(self, name: str) -> dict[str, Quantity]:
+        """The class's properties as expression operands [SI]."""
+        return {p.name: Quantity(p.value, p.dim) for p in self.properties(name).values()}
+
+    def model(self, name: str) -> tuple[str, ModelSpec] | None:
+        """The nearest class in ``name``'s ancestry with a physical model, and that model."""
+        for c in self.ancestry(name):
+            info = self._get(c)
+            if info is not None and info.model is not None:
+                return c, info.model
+        return None
+
+    def derive(self, name: str, parent: str, props: tuple[Property, ...]) -> ObjectDB:
+        """A database with class ``name`` added: ``parent`` with ``props`` overridden (an
+        instance's own sizes)."""
+        base = self._get(parent)
+        doc = base.doc if base is not None else ""
+        cls = ClassInfo(name, parent, doc, (), props, None)
+        return ObjectDB(self.classes + (cls,))
 
     def properties(self, name: str) -> dict[str, Property]:
         """All properties of a class [SI], inherited ones overridden by the subclass's."""
@@ -143,14 +198,54 @@ def parse_quantity(v: object) -> tuple[float, U.Dim]:
     return value * scale, dim
 
 
+def _evaluated(f: FrameSpec, props: dict[str, Quantity]) -> FrameSpec:
+    """``f`` with its raw coordinates evaluated with ``props``. Raises ExprError."""
+    assert f.raw is not None
+    v = [coordinate(x, props, U.LENGTH if i < 3 else U.ANGLE) for i, x in enumerate(f.raw)]
+    return FrameSpec(
+        f.name,
+        Pose(tuple(v[:3]), tuple(v[3:])),
+        f.facing_body,  # type: ignore[arg-type]
+        f.facing_toward,
+        f.raw,
+        f.on,
+        f.span,
+    )
+
+
+def _coords(v: LV | None, where: str, diags: list[Diagnostic]) -> tuple[object, ...] | None:
+    """Three coordinates: plain numbers, or expression strings (kept raw)."""
+    if v is None:
+        return (0.0, 0.0, 0.0)
+    items = v.value if isinstance(v.value, list) else None
+    ok = items is not None and len(items) == 3
+    if ok:
+        for x in items:  # type: ignore[union-attr]
+            if isinstance(x.value, bool) or not isinstance(x.value, (int, float, str)):
+                ok = False
+    if not ok:
+        diags.append(
+            error(
+                "class-format",
+                f"{where}: expected 3 numbers or expressions of "
+                f"the class's properties, got {v.plain()!r}",
+                v.span,
+            )
+        )
+        return None
+    return tuple(x.value for x in items)  # type: ignore[union-attr]
+
+
 def _frame(cls: str, fname: str, fb: LV, diags: list[Diagnostic]) -> FrameSpec | None:
     where = f"{cls}.frames.{fname}"
     if fb.value is None:
-        return FrameSpec(fname)
+        return FrameSpec(fname, span=fb.span)
     if not fb.is_map:
         diags.append(error("class-format", f"{where}: expected {{xyz: [..], rpy: [..]}}", fb.span))
         return None
-    unknown_keys(fb, ("xyz", "rpy", "facing"), where, "class-format", diags)
+    unknown_keys(fb, ("xyz", "rpy", "facing", "part"), where, "class-format", diags)
+    on_lv = fb.get("part")
+    on = str(on_lv.value) if on_lv is not None and on_lv.value is not None else None
     fc = fb.get("facing")
     if fc is not None:
         toward = fc.get("toward") if fc.is_map else None
@@ -166,10 +261,42 @@ def _frame(cls: str, fname: str, fb: LV, diags: list[Diagnostic]) -> FrameSpec |
             IDENTITY,
             str(body.value) if body is not None else "origin",
             (str(pair[0].value), str(pair[1].value)),
+            span=fb.span,
         )
-    xyz = numbers(fb.get("xyz"), 3, where + ".xyz [m]", "class-format", diags)
-    rpy = numbers(fb.get("rpy"), 3, where + ".rpy [rad]", "class-format", diags)
-    return FrameSpec(fname, Pose(xyz, rpy))  # type: ignore[arg-type]
+    xyz = _coords(fb.get("xyz"), where + ".xyz [m]", diags)
+    rpy = _coords(fb.get("rpy"), where + ".rpy [rad]", diags)
+    if xyz is None or rpy is None:
+        return None
+    raw = xyz + rpy
+    if all(isinstance(x, (int, float)) for x in raw):
+        pose = Pose(tuple(float(x) for x in xyz), tuple(float(x) for x in rpy))  # type: ignore[arg-type]
+        return FrameSpec(fname, pose, on=on, span=fb.span)
+    return FrameSpec(fname, IDENTITY, raw=raw, on=on, span=fb.span)
+
+
+def _model(cls: str, mv: LV, path: str, diags: list[Diagnostic]) -> ModelSpec | None:
+    """``model: {builder: NAME}`` or ``model: {mjcf: FILE}`` (relative to the class file)."""
+    if not mv.is_map or len(mv.keys) != 1 or mv.keys[0][0] not in ("builder", "mjcf"):
+        diags.append(
+            error(
+                "class-format",
+                f"{cls}.model: expected {{builder: NAME}} or {{mjcf: FILE}}",
+                mv.span,
+                "`sctc objects --builders` lists the builders",
+            )
+        )
+        return None
+    ((kind, _),) = mv.keys
+    val = mv.value[kind]  # type: ignore[index]
+    if not isinstance(val.value, str) or not val.value:
+        diags.append(error("class-format", f"{cls}.model.{kind}: expected a name", val.span))
+        return None
+    if kind == "builder":
+        return ModelSpec(builder=val.value, span=val.span)
+    f = Path(val.value)
+    if not f.is_absolute():
+        f = Path(path).resolve().parent / f
+    return ModelSpec(mjcf=str(f), span=val.span)
 
 
 def _properties(cls: str, pb: LV, diags: list[Diagnostic]) -> tuple[Property, ...]:
@@ -244,6 +371,8 @@ def parse_classes(root: LV | None, path: str, diags: list[Diagnostic]) -> list[C
                 )
         parent = body.get("is")
         doc = body.get("doc")
+        mv = body.get("model")
+        model = _model(name, mv, path, diags) if mv is not None and mv.value is not None else None
         classes.append(
             ClassInfo(
                 name,
@@ -252,6 +381,7 @@ def parse_classes(root: LV | None, path: str, diags: list[Diagnostic]) -> list[C
                 tuple(frames),
                 props,
                 ks,
+                model,
             )
         )
     return classes
@@ -287,6 +417,7 @@ def link(classes: list[ClassInfo], diags: list[Diagnostic]) -> ObjectDB:
                     did_you_mean(c.parent, db.names) or f"classes: {', '.join(db.names)}",
                 )
             )
+    check_frames(db, diags)
     for c in db.classes:  # a cycle in `is` would make ancestry stop early: say so
         cur, chain = c, [c.name]
         while cur.parent and db.has(cur.parent):
@@ -296,6 +427,36 @@ def link(classes: list[ClassInfo], diags: list[Diagnostic]) -> ObjectDB:
             chain.append(cur.parent)
             cur = db.info(cur.parent)  # type: ignore[assignment]
     return db
+
+
+def check_frames(db: ObjectDB, diags: list[Diagnostic]) -> None:
+    """A diagnostic at each frame expression that does not evaluate for a class that has
+    the frame (its own, or a subclass whose properties change its dimension)."""
+    seen: set[tuple[int, str]] = set()
+    for c in db.classes:
+        props = None
+        for f in _own_and_inherited(db, c.name):
+            if f.raw is None:
+                continue
+            props = props if props is not None else db.quantities(c.name)
+            try:
+                _evaluated(f, props)
+            except ExprError as exc:
+                key = (id(f), str(exc))
+                if key not in seen:
+                    seen.add(key)
+                    diags.append(
+                        error("frame-expression", f"frame `{f.name}` of `{c.name}`: {exc}", f.span)
+                    )
+
+
+def _own_and_inherited(db: ObjectDB, name: str) -> list[FrameSpec]:
+    out: dict[str, FrameSpec] = {}
+    for c in reversed(db.ancestry(name)):
+        info = db.info(c)
+        if info is not None:
+            out.update({f.name: f for f in info.frames})
+    return list(out.values())
 
 
 def parse_db(data: object, source: str = "<db>") -> ObjectDB:

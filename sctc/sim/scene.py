@@ -9,6 +9,7 @@ import mujoco
 import numpy as np
 
 from sctc.paths import scene_path
+from sctc.sim.build import SceneSource, add_objects
 from sctc.sim.liquid import LiquidModel, compile_liquid, split_liquid
 from sctc.sim.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS, RobotIndex, robot_index
 
@@ -57,19 +58,23 @@ def _check_pose(name: str, H: np.ndarray) -> np.ndarray:
 
 
 def load_scene(
-    name: str,
+    name: str | SceneSource,
     placements: dict[str, np.ndarray] | None = None,
     arm_q: np.ndarray | None = None,
     cosim_liquid: bool = True,
 ) -> Scene:
-    """Compile scene ``name`` with EDAN at home.
+    """Compile scene ``name`` with EDAN at home: a bundled scene's name, an MJCF file, or a
+    :class:`SceneSource` (a base scene and the objects built into it, sctc.sim.build).
 
     ``placements`` maps object instances (``thermos``, ``drawer``, ...) to their world pose
     (4x4); top-level bodies named ``<instance>_*`` (the thermos's liquid) move rigidly with
     their instance. ``wheelchair`` sets the chair's planar pose (x, y and the yaw of the x
     axis; height and tilt are ignored). ``arm_q`` [rad] overrides the arm's home posture.
     """
-    spec = mujoco.MjSpec.from_file(str(scene_path(name)))
+    src = name if isinstance(name, SceneSource) else SceneSource(name)
+    name = src.base
+    spec = mujoco.MjSpec.from_file(str(scene_path(src.base)))
+    add_objects(spec, src.objects)
     top = {b.name: b for b in spec.worldbody.bodies}
     chair = None
     default = spec.compile() if placements else None

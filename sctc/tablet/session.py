@@ -173,7 +173,7 @@ class Tablet:
             tasks: list[TaskEntry] = []
         else:
             self.world_error = ""
-            tasks = task_entries(world, self.db)
+            tasks = task_entries(world, world.db or self.db)
         with self.lock:
             self.world = world if not errors else None
             self.tasks = tasks
@@ -309,7 +309,9 @@ class Tablet:
             if self.world is None or not self.world.scene:
                 self.robot = None
                 return
-            sim, stack = start_at_home(self.world.scene, self._placements())
+            from sctc.sim.build import scene_source
+
+            sim, stack = start_at_home(scene_source(self.world), self._placements())
         self.robot = IdleRobot(sim, stack, self.user, params)
 
     def _start(self, entry: TaskEntry) -> None:
@@ -339,7 +341,8 @@ class Tablet:
         from sctc.viz.render import GraphvizMissing, dot_to_svg, to_dot, to_svg_builtin
 
         classes = {r: ep.world_file.instance(i).cls for r, i in entry.binding}
-        res = check_file(_skill_path(entry), self.db, instance_classes=classes, run_lint=False)
+        db = ep.world_file.db or self.db
+        res = check_file(_skill_path(entry), db, instance_classes=classes, run_lint=False)
         phases, svg = [], ""
         if res.skill is not None:
             what = subject(res.skill, dict(entry.binding))

@@ -16,7 +16,7 @@ from sctc.objects.world import load_world, scene_objects
 from sctc.paths import skills_dir
 
 CUP_CLASSES = """\
-cup:
+tea_cup:
   is: container
   doc: A drinking cup with a handle.
   properties:
@@ -29,7 +29,7 @@ cup:
 """
 
 SKILL = """\
-skill lift_cup(cup: cup in hand)
+skill lift_cup(cup: tea_cup in hand)
   interface: x1, x2, x3, trigger
   phase carry initial
     map x1 -> world.origin.x
@@ -67,8 +67,8 @@ def test_quantities_are_read_in_si_units():
 
 def test_a_user_class_on_the_search_path_is_a_class_skills_can_use(user_root):
     db, diags = load_db_checked()
-    assert not diags and db.is_a("cup", "container")
-    props = db.properties("cup")
+    assert not diags and db.is_a("tea_cup", "container")
+    props = db.properties("tea_cup")
     assert props["rim_height"].value == pytest.approx(0.095)
     assert props["max_tilt"].value == pytest.approx(math.radians(35))
     skill = _write(user_root, "lift_cup.sct", SKILL.format(expr="1 m + cup.rim_height"))
@@ -159,16 +159,16 @@ def test_world_mistakes_are_located_and_furniture_stays_put(tmp_path):
           thermos: {class: thermos, xyz: [0.8, -0.3, 0.72]}
           table: {class: object, xyz: [0.95, -0.3, 0.72]}
           mug: {class: mugg, xyz: [0.85, -0.05, 0.72]}
-          tea: {class: thermos}
+          tea: {class: object}
         chiar: {}
         """,
     )
     world, diags = load_world(str(w))
     got = {(d.code, d.span.line, d.span.column) for d in diags}
     assert ("world-pose", 2, 35) in got
-    assert ("unknown-object", 5, 3) in got  # the table is the kitchen's furniture
+    assert ("name-taken", 5, 3) in got  # the table is the kitchen's furniture
     assert ("unknown-class", 6, 16) in got
-    assert ("unknown-object", 7, 3) in got
+    assert ("no-model", 7, 16) in got  # not the kitchen's, and `object` cannot be built
     assert ("world-format", 8, 1) in got  # chiar
     table = next(d for d in diags if "table" in d.message)
     assert "mug, thermos" in table.hint
@@ -187,13 +187,18 @@ def test_world_mistakes_are_located_and_furniture_stays_put(tmp_path):
 
 def test_the_docs_class_and_world_examples_load(tmp_path, monkeypatch):
     doc = (Path(__file__).resolve().parents[2] / "docs" / "language.md").read_text()
-    classes, world = re.findall(r"```yaml\n(.*?)```", doc, re.S)
+    classes, world, built = re.findall(r"```yaml\n(.*?)```", doc, re.S)
     _write(tmp_path, "objects/cups.yaml", classes)
     monkeypatch.setenv("SCTC_PATH", str(tmp_path))
     db, diags = load_db_checked()
-    assert not diags and db.properties("cup")["max_tilt"].value == pytest.approx(0.6109, 1e-3)
+    assert not diags and db.properties("tea_cup")["max_tilt"].value == pytest.approx(0.6109, 1e-3)
     w, diags = load_world(str(_write(tmp_path, "w.yaml", world)), db)
     assert not diags and [i.name for i in w.instances] == ["thermos", "mug"]
+    w, diags = load_world(str(_write(tmp_path, "b.yaml", built)), db)
+    assert not diags and [(i.name, i.cls, i.built) for i in w.instances] == [
+        ("table1", "table@table1", True),
+        ("tall", "cup@tall", True),
+    ]
 
 
 def test_roles_bind_by_class_and_an_ambiguous_choice_is_a_diagnostic(tmp_path):
