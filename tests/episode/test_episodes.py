@@ -31,8 +31,8 @@ def _check_files(out, pour=False):
     return m, log, events
 
 
-def test_registry_names_the_three_tasks():
-    assert set(TASKS) == {"pour_water", "open_drawer", "open_door"}
+def test_registry_names_the_paper_tasks_and_the_new_ones():
+    assert {"pour_water", "open_drawer", "open_door", "press_switch"} <= set(TASKS)
     for t in TASKS.values():
         assert t.timeout_s > 0 and t.binding
 

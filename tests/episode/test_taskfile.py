@@ -15,7 +15,7 @@ from sctc.sim import Simulation, load_scene
 
 def test_the_bundled_tasks_are_task_files():
     tasks = default_tasks()
-    assert set(tasks) == {"pour_water", "open_drawer", "open_door"}
+    assert {"pour_water", "open_drawer", "open_door", "press_switch"} <= set(tasks)
     pour, drawer, door = tasks["pour_water"], tasks["open_drawer"], tasks["open_door"]
     assert pour.binding == (("grasped", "thermos"), ("target", "mug"))
     assert (pour.start, pour.in_hand, pour.liquid, pour.safety_force) == (
