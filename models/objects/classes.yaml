@@ -99,12 +99,37 @@ doorway:
     hinge: {xyz: [0, 0, 1.0]}  # the hinge axis at handle height, z up (what perception tracks)
 
 wheelchair:
-  doc: EDAN's power wheelchair; origin at floor level in the chair's centre, x forward, z up.
-  properties: {length: 1.1 m, width: 65 cm, mass: 150 kg}
+  doc: EDAN's power wheelchair and the person seated in it; origin at floor level in the
+    chair's centre, x forward, z up. The person's frames (x forward, out of the face, z up)
+    follow the seat's height and their sitting height (seat to the top of the head), in
+    a 50th-percentile adult's proportions. Their head and torso are keep-out volumes,
+    inflated by `keep_out`, that the safety layer enforces in every skill (sctc.sim.user);
+    within `face_zone` of the head the hand moves at most at `face_speed`.
+  properties:
+    length: 1.1 m
+    width: 65 cm
+    mass: 150 kg
+    # the seat's top (the `seat` geom of models/edan/edan.xml: its top at 52 cm, the
+    # backrest's face at x = -28 cm); a person's back against it puts their spine about
+    # 12 cm ahead of it and their head above the spine
+    seat_height: 52 cm
+    sitting_height: 88 cm
+    head_x: -15 cm  # the head's centre, behind the chair's centre
+    head_radius: 11 cm
+    torso_radius: 12 cm  # the torso as a capsule along the spine, from the hip to the neck
+    keep_out: 4 cm  # the margin the arm keeps from the head and the torso
+    face_zone: 25 cm  # nearer the head than this, the hand's speed is bounded
+    face_speed: 5 cm/s
   frames:
     origin: {}
-    seat: {xyz: [0, 0, 0.5]}
+    seat: {xyz: [0, 0, seat_height]}
     user: {xyz: [0, 0, 0.9]}
+    head: {xyz: [head_x, 0, seat_height + sitting_height - 12 cm]}
+    eyes: {xyz: [head_x + 8 cm, 0, seat_height + 0.87 * sitting_height]}
+    mouth: {xyz: [head_x + 9 cm, 0, seat_height + 0.75 * sitting_height]}
+    chin: {xyz: [head_x + 7 cm, 0, seat_height + 0.71 * sitting_height]}
+    chest: {xyz: [head_x + 11 cm, 0, seat_height + 0.45 * sitting_height]}
+    lap: {xyz: [head_x + 25 cm, 0, seat_height + 15 cm]}
 
 ee:
   doc: The robot's end-effector; tcp at the palm centre, z out of the palm.

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
@@ -27,19 +28,29 @@ def solve_ik(
     damping: float = 1e-3,
     restarts: int = 0,
     seed: int = 0,
+    accept: Callable[[np.ndarray], bool] | None = None,
 ) -> IKResult:
     """Arm joints that put ``frame`` (default ``ee.tcp``) at ``H_goal``; other joints stay.
 
     With ``restarts`` > 0, also tries that many random arm seeds and returns the converged
-    solution closest to ``q0``'s arm joints (else the best one found).
+    solution closest to ``q0``'s arm joints (else the best one found). ``accept(q)``
+    rejects converged postures (an elbow in the user's torso): a rejected one counts as
+    not converged.
     """
-    best = _solve(robot, H_goal, np.asarray(q0, dtype=float), frame, tol, iterations, damping)
+
+    def solve(q: np.ndarray) -> IKResult:
+        r = _solve(robot, H_goal, q, frame, tol, iterations, damping)
+        if r.converged and accept is not None and not accept(r.q):
+            return r._replace(converged=False)
+        return r
+
+    best = solve(np.asarray(q0, dtype=float))
     rng = np.random.default_rng(seed)
     arm = robot.arm
     for _ in range(restarts):
         q = np.array(q0, dtype=float)
         q[arm] = rng.uniform(-1.5, 1.5, arm.size)
-        r = _solve(robot, H_goal, q, frame, tol, iterations, damping)
+        r = solve(q)
         if r.converged and (
             not best.converged
             or np.sum((r.q[arm] - q0[arm]) ** 2) < np.sum((best.q[arm] - q0[arm]) ** 2)

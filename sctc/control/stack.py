@@ -167,6 +167,18 @@ class ControllerStack:
         self._started = True
         return H
 
+    def bound_speed(self, linear: float | None) -> None:
+        """Cap the interpolator's linear speed at ``linear`` [m/s] (None: its own limit).
+        The cap sits in the law's inputs, so the compiled cycle (``sctc.native``) obeys it
+        from its next cycle on; no skill setting can raise it."""
+        lim = self.limits.linear_velocity
+        self._law.args[10][0] = lim if linear is None else min(lim, float(linear))
+
+    @property
+    def speed_bound(self) -> float:
+        """The interpolator's linear speed limit in force [m/s]."""
+        return float(self._law.args[10][0])
+
     def reset_safety(self) -> None:
         """Clear a latched safety trip (the event log stays in ``safety.events``)."""
         self.safety.reset()

@@ -54,6 +54,7 @@ from sctc.paths import skills_dir
 from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World, bind
 from sctc.sim import Simulation, SimulationWarning, is_held
 from sctc.sim.build import scene_source
+from sctc.sim.user import KeepOut
 
 _LOG = logging.getLogger("sctc.episode")
 CONTROLS = ("shared", "manual")
@@ -270,6 +271,10 @@ class Episode:
         else:
             sim, stack = start_at_home(scene, placements, plan.arm_q)
         self.sim, self.stack = sim, stack
+        # the person in the chair: keep-out volumes and the speed bound near the face
+        self.keep_out = KeepOut(sim.model) if sim.scene.user is not None else None
+        self._near_face = False
+        stack.bound_speed(None)
         self._n_safety0 = len(stack.safety.events)
         stack.reset_safety()
         self.crit = copy.deepcopy(task.criterion)
@@ -697,6 +702,8 @@ class Episode:
             self.rec.row(t, self.phase_index, u4, self.H_tar, out.H_cmd, out.H_tcp,
                          state.H_chair, out.wrench, mi, lq, bool(cmd.switch_mode))  # fmt: skip
         sim = self.sim
+        if k % self._perc_every == 0 and self._user_safety(t, phase):
+            return
         if k % self._perc_every == 0 and self.success_at is None and crit.done(sim):
             self.success_at = t
             self.rec.event(t, "success", phase, "criterion met in simulation")
@@ -716,6 +723,30 @@ class Episode:
                     "realtime": self.realtime_factor,
                 }  # fmt: skip
             )
+
+    def _user_safety(self, t: float, phase: str) -> bool:
+        """The person in the chair: a trip when the arm is inside a keep-out volume, and
+        the hand's speed bound near the face. True when the episode stopped."""
+        ko = self.keep_out
+        if ko is None:
+            return False
+        data = self.sim.data
+        hit = ko.check(data)
+        if hit is not None:
+            self.trips += 1
+            self.stack.safety.tripped = True
+            what = f"keep-out: {hit.body} {hit.depth * 100:.1f} cm inside the user's {hit.volume}"
+            self.rec.event(t, "safety_trip", phase, what)
+            self.stop("safety")
+            return True
+        user = self.sim.scene.user
+        near = ko.head_distance(data, data.site_xpos[self.sim.index.tcp_site]) < user.face_zone
+        if near != self._near_face:
+            self._near_face = near
+            self.stack.bound_speed(user.face_speed if near else None)
+            what = f"entered: speed bounded to {user.face_speed * 100:.0f} cm/s"
+            self.rec.event(t, "face_zone", phase, what if near else "left")
+        return False
 
     @property
     def realtime_factor(self) -> float:

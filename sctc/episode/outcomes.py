@@ -140,7 +140,45 @@ class OffsetPast:
         return self.value(sim) >= self.at_least
 
 
-Outcome = SkillSuccess | LiquidIn | JointOpen | OffsetPast
+@dataclass
+class Reached:
+    """Site ``of``'s origin is within ``within`` [m] of site ``to``'s, with ``of``'s z axis
+    at most ``tilt_at_most`` [rad] from the vertical (None: any tilt): a cup's opening at the
+    user's mouth, held upright enough not to spill."""
+
+    of: str
+    to: str
+    within: float
+    tilt_at_most: float | None = None
+    ever: bool = False
+    scale: float = 0.5  # [m] progress: 0 this far beyond ``within``, 1 within it
+
+    def bind(self, sim: Simulation) -> None:
+        frames = sim.frames()
+        for site in (self.of, self.to):
+            if site not in frames:
+                raise ValueError(f"the scene has no frame `{site}`")
+
+    def value(self, sim: Simulation) -> float:
+        """The distance [m]."""
+        f = sim.frames()
+        return float(np.linalg.norm(f[self.of][:3, 3] - f[self.to][:3, 3]))
+
+    def tilt(self, sim: Simulation) -> float:
+        """The angle [rad] of ``of``'s z axis from the world's vertical."""
+        z = sim.frames()[self.of][:3, 2]
+        return float(math.acos(max(-1.0, min(1.0, float(z[2])))))
+
+    def progress(self, sim: Simulation) -> float:
+        return float(np.clip(1.0 - (self.value(sim) - self.within) / self.scale, 0.0, 1.0))
+
+    def holds(self, sim: Simulation) -> bool:
+        if self.value(sim) > self.within:
+            return False
+        return self.tilt_at_most is None or self.tilt(sim) <= self.tilt_at_most
+
+
+Outcome = SkillSuccess | LiquidIn | JointOpen | OffsetPast | Reached
 
 
 @dataclass

@@ -5,13 +5,15 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
+import mujoco
 import numpy as np
 
 from sctc.control import ControllerStack, RobotModel
 from sctc.control.ik import solve_ik
 from sctc.ir import ControllerParams, HandCommand
 from sctc.sim import Simulation, is_grasped, load_scene
-from sctc.sim.robot import ARM_HOME
+from sctc.sim.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS
+from sctc.sim.user import KeepOut
 
 APPROACH_BACK = 0.06  # [m] the pre-grasp pose sits this far back along the approach axis
 POWER_GRASP = HandCommand("power", stiffness=1.0)
@@ -46,7 +48,7 @@ def start_before(
     G = _grasp_frame(scene, placements, instance)
     pre = G.copy()
     pre[:3, 3] -= back * G[:3, 2]
-    q = _ik(robot, pre, instance, placements)
+    q = _ik(robot, pre, instance, placements, _clear_of_user(scene, placements))
     sim = Simulation(load_scene(scene, dict(placements), arm_q=q))
     stack = ControllerStack(robot)
     stack.reset(sim.state())
@@ -71,18 +73,41 @@ def _chair_q(placements: Mapping[str, np.ndarray]) -> np.ndarray:
     return np.array([H[0, 3], H[1, 3], math.atan2(H[1, 0], H[0, 0])])
 
 
+def _clear_of_user(scene, placements: Mapping[str, np.ndarray]):
+    """``accept(q)`` for the IK: the posture leaves the arm out of the seated user's
+    keep-out volumes (sctc.sim.user); None when the scene seats no user."""
+    sc = load_scene(scene, dict(placements), cosim_liquid=False)
+    if sc.user is None:
+        return None
+    ko = KeepOut(sc.model)
+    m, d = sc.model, sc.data
+    adr = sc.index.qpos[len(BASE_JOINTS) : len(BASE_JOINTS) + len(ARM_JOINTS)]
+
+    def accept(q: np.ndarray) -> bool:
+        d.qpos[adr] = q[len(BASE_JOINTS) : len(BASE_JOINTS) + len(ARM_JOINTS)]
+        mujoco.mj_kinematics(m, d)
+        return ko.check(d) is None
+
+    return accept
+
+
 def _ik(
-    robot: RobotModel, H: np.ndarray, instance: str, placements: Mapping[str, np.ndarray]
+    robot: RobotModel,
+    H: np.ndarray,
+    instance: str,
+    placements: Mapping[str, np.ndarray],
+    accept=None,
 ) -> np.ndarray:
-    """Arm posture putting the tcp at ``H`` (world) with the chair where the world puts it."""
+    """Arm posture putting the tcp at ``H`` (world) with the chair where the world puts it
+    and, with ``accept``, the arm out of the user's keep-out volumes."""
     q0 = np.zeros(robot.nv)
     q0[robot.base] = _chair_q(placements)
     q0[robot.arm] = ARM_HOME
-    ik = solve_ik(robot, H, q0, restarts=40)
+    ik = solve_ik(robot, H, q0, restarts=40, accept=accept)
     if not ik.converged:
         raise StartError(
-            f"no arm posture reaches the start pose before {instance!r}; move it closer to "
-            "the wheelchair in the world file"
+            f"no arm posture reaches the start pose before {instance!r} with the arm clear "
+            "of the user; move it closer to the wheelchair in the world file"
         )
     return ik.q[robot.arm]
 
@@ -106,7 +131,7 @@ def start_in_hand(
     G = _grasp_frame(scene, placements, instance)
     pre = G.copy()
     pre[:3, 3] -= APPROACH_BACK * G[:3, 2]
-    q = _ik(robot, pre, instance, placements)
+    q = _ik(robot, pre, instance, placements, _clear_of_user(scene, placements))
     sim = Simulation(load_scene(scene, dict(placements), arm_q=q, cosim_liquid=cosim_liquid))
     stack = ControllerStack(robot)
     stack.reset(sim.state())

@@ -12,6 +12,8 @@ adds more. A task file (every problem a located diagnostic)::
     safety_force: 60 N              # manual control's threshold (shared uses the skill's)
     outcomes:                       # sctc.episode.outcomes
       - joint: {role: drawer, joint: slide, at_least: 20 cm}
+      # also: offset {of, from, along, at_least}, liquid {from, into, at_least},
+      # reach {of: cup.opening, to: wheelchair.mouth, within: 3 cm, tilt_at_most: 35 deg}
 """
 
 from __future__ import annotations
@@ -23,7 +25,15 @@ from pathlib import Path
 from sctc.analyze import units as U
 from sctc.diagnostics import Diagnostic, did_you_mean, error
 from sctc.episode.liquid import Container
-from sctc.episode.outcomes import JointOpen, LiquidIn, OffsetPast, Outcome, Outcomes, SkillSuccess
+from sctc.episode.outcomes import (
+    JointOpen,
+    LiquidIn,
+    OffsetPast,
+    Outcome,
+    Outcomes,
+    Reached,
+    SkillSuccess,
+)
 from sctc.episode.tasks import TaskSpec
 from sctc.episode.vary import VaryGroup
 from sctc.ir import Span
@@ -34,7 +44,7 @@ from sctc.paths import models_dir, skills_dir
 
 TASK_KEYS = ("skill", "world", "bind", "start", "tracked", "timeout", "safety_force", "outcomes",
              "vary")  # fmt: skip
-OUTCOME_KINDS = ("skill", "liquid", "joint", "offset")
+OUTCOME_KINDS = ("skill", "liquid", "joint", "offset", "reach")
 
 
 class TaskFileError(ValueError):
@@ -131,6 +141,7 @@ def _outcome(ctx: _Ctx, item: LV) -> Outcome | None:
         "liquid": ("from", "into", "at_least"),
         "joint": ("role", "joint", "at_least", "ever"),
         "offset": ("of", "from", "along", "at_least", "ever"),
+        "reach": ("of", "to", "within", "tilt_at_most", "ever"),
     }[kind]
     for k, ks in body.keys:
         if k not in allowed:
@@ -161,6 +172,14 @@ def _outcome(ctx: _Ctx, item: LV) -> Outcome | None:
         if inst is None or q is None:
             return None
         return JointOpen(f"{inst}_{joint.value}", q, ever)
+    if kind == "reach":
+        of, to = ctx.site(body.get("of"), "reach.of"), ctx.site(body.get("to"), "reach.to")
+        d = ctx.quantity(body.get("within"), U.LENGTH, "reach.within")
+        tv = body.get("tilt_at_most")
+        tilt = ctx.quantity(tv, U.ANGLE, "reach.tilt_at_most") if tv is not None else None
+        if of is None or to is None or d is None or (tv is not None and tilt is None):
+            return None
+        return Reached(of, to, d, tilt, ever)
     of, ref = ctx.site(body.get("of"), "offset.of"), ctx.site(body.get("from"), "offset.from")
     axis = body.get("along")
     d = ctx.quantity(body.get("at_least"), U.LENGTH, "offset.at_least")

@@ -160,6 +160,20 @@ class ObjectDB:
                 return c, info.model
         return None
 
+    def override(self, name: str, props: tuple[Property, ...]) -> ObjectDB:
+        """A database whose class ``name`` has ``props`` instead of its own of the same
+        names (a world's own wheelchair user, whose class skills name directly)."""
+        out = []
+        for c in self.classes:
+            if c.name == name:
+                own = {p.name: p for p in c.properties}
+                own.update({p.name: p for p in props})
+                c = ClassInfo(
+                    c.name, c.parent, c.doc, c.frames, tuple(own.values()), c.span, c.model
+                )
+            out.append(c)
+        return ObjectDB(tuple(out))
+
     def derive(self, name: str, parent: str, props: tuple[Property, ...]) -> ObjectDB:
         """A database with class ``name`` added: ``parent`` with ``props`` overridden (an
         instance's own sizes)."""

@@ -10,9 +10,11 @@ sctc.objects.models), with the instance's own ``params`` (``height: 12 cm``). Th
 scene (a table, walls) is furniture: a world cannot move it, and no object may take its
 name. Every problem is a diagnostic with the file, line and column, never an exception.
 
-``start`` says how an episode begins: ``home`` (the arm at home), ``{arm: [7 angles]}``,
-``{before: OBJECT, back: 20 cm}`` (the hand turned towards the object's grasp frame) or
-``{in_hand: OBJECT}`` (held through a real contact grasp).
+``wheelchair: {xyz, rpy, params: {sitting_height: 80 cm}}`` places the chair and sizes the
+person seated in it (the ``wheelchair`` class's properties: their frames and keep-out
+volumes follow). ``start`` says how an episode begins: ``home`` (the arm at home),
+``{arm: [7 angles]}``, ``{before: OBJECT, back: 20 cm}`` (the hand turned towards the
+object's grasp frame) or ``{in_hand: OBJECT}`` (held through a real contact grasp).
 """
 
 from __future__ import annotations
@@ -495,8 +497,12 @@ def load_world(
     cv = root.get("wheelchair")
     if cv is not None:
         if cv.is_map:
-            unknown_keys(cv, ("xyz", "rpy"), "wheelchair", "world-format", diags)
+            unknown_keys(cv, ("xyz", "rpy", "params"), "wheelchair", "world-format", diags)
             chair = _pose(cv, "wheelchair", diags)
+            pv = cv.get("params")  # the seated user's sizes (sitting height, ...)
+            own = _params("wheelchair", "wheelchair", pv, db, diags) if pv is not None else ()
+            if own:
+                db = db.override("wheelchair", own)
         else:
             diags.append(
                 error("world-pose", "wheelchair: expected {xyz: [..], rpy: [..]}", cv.span)

@@ -18,6 +18,7 @@ import numpy as np
 from sctc.ir import Pose
 from sctc.objects.db import ObjectDB
 from sctc.objects.world import World
+from sctc.sim.user import SeatedUser, add_user, seated_user
 
 
 class BuildError(ValueError):
@@ -53,6 +54,7 @@ class SceneSource:
 
     base: str
     objects: tuple[BuiltObject, ...] = ()
+    user: SeatedUser | None = None  # the person in the chair (sctc.sim.user)
 
     @property
     def name(self) -> str:
@@ -137,6 +139,13 @@ def _rest_poses(child: mujoco.MjSpec, first: str) -> dict[str, np.ndarray]:
     return {m.body(i).name: inv @ pose(i) for i in range(1, m.nbody)}
 
 
+def build_into(spec: mujoco.MjSpec, src: SceneSource) -> None:
+    """``src``'s objects and seated user, into the base scene's ``spec``."""
+    add_objects(spec, src.objects)
+    if src.user is not None:
+        add_user(spec, src.user)
+
+
 def add_objects(spec: mujoco.MjSpec, objects: tuple[BuiltObject, ...]) -> None:
     """Build ``objects`` into ``spec`` at the origin, with a site per class frame."""
     from sctc.objects.models import builder
@@ -181,4 +190,10 @@ def scene_source(world: World) -> SceneSource:
 
     db = world.db or load_db()
     objs = tuple(built_object(i.name, i.cls, db) for i in world.built)
-    return SceneSource(world.scene or "edan", objs)
+    frames = tuple(
+        (f.name, tuple(float(x) for x in f.offset.xyz))
+        for f in db.frames("wheelchair").values()
+        if f.facing_body is None and f.name != "origin"
+    )
+    user = seated_user({n: p.value for n, p in db.properties("wheelchair").items()}, frames)  # type: ignore[arg-type]
+    return SceneSource(world.scene or "edan", objs, user)

@@ -9,9 +9,10 @@ import mujoco
 import numpy as np
 
 from sctc.paths import scene_path
-from sctc.sim.build import SceneSource, add_objects
+from sctc.sim.build import SceneSource, build_into
 from sctc.sim.liquid import LiquidModel, compile_liquid, split_liquid
 from sctc.sim.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS, RobotIndex, robot_index
+from sctc.sim.user import SeatedUser
 
 
 @dataclass(frozen=True)
@@ -25,6 +26,7 @@ class Scene:
     index: RobotIndex
     instances: tuple[str, ...]  # object instances (bodies with an ``<instance>.origin`` site)
     liquid: LiquidModel | None = None  # the liquid's own model, co-simulated (sctc.sim.liquid)
+    user: SeatedUser | None = None  # the person in the chair (sctc.sim.user)
 
 
 def _quat(R: np.ndarray) -> np.ndarray:
@@ -74,7 +76,7 @@ def load_scene(
     src = name if isinstance(name, SceneSource) else SceneSource(name)
     name = src.base
     spec = mujoco.MjSpec.from_file(str(scene_path(src.base)))
-    add_objects(spec, src.objects)
+    build_into(spec, src)
     top = {b.name: b for b in spec.worldbody.bodies}
     chair = None
     default = spec.compile() if placements else None
@@ -116,4 +118,4 @@ def load_scene(
             if model.site(i).name.endswith(".origin") and model.site(i).name != "wheelchair.origin"
         )
     )
-    return Scene(name, model, data, index, instances, liquid)
+    return Scene(name, model, data, index, instances, liquid, src.user)

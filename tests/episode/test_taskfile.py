@@ -185,3 +185,34 @@ def test_placements_vary_within_the_declared_ranges():
     np.testing.assert_allclose(out["door"][:3, 3], (0.97 + o.depth, -0.38 + o.lateral, 0.0))
     assert np.degrees(np.arctan2(out["door"][1, 0], out["door"][0, 0])) == pytest.approx(
         np.degrees(o.yaw))  # fmt: skip
+
+
+def test_a_reach_outcome_measures_distance_and_tilt(tmp_path):
+    from sctc.episode.outcomes import Reached
+    from sctc.sim.build import scene_source
+
+    task, diags = _task(
+        tmp_path,
+        """\
+        skill: pour_water.sct
+        world: kitchen
+        outcomes:
+          - reach: {of: target.opening, to: wheelchair.mouth, within: 3 cm, tilt_at_most: 35 deg}
+        """,
+    )
+    assert not diags, diags
+    (reach,) = task.criterion.items
+    assert isinstance(reach, Reached) and reach.of == "mug.opening"
+    assert reach.to == "wheelchair.mouth" and reach.tilt_at_most == pytest.approx(0.6109, 1e-3)
+    from sctc.objects.world import load_world
+
+    w, _ = load_world("kitchen")
+    sim = Simulation(load_scene(scene_source(w)))
+    reach.bind(sim)
+    f = sim.frames()
+    gap = float(sum((f["mug.opening"][:3, 3] - f["wheelchair.mouth"][:3, 3]) ** 2) ** 0.5)
+    assert reach.value(sim) == pytest.approx(gap) and not reach.holds(sim)
+    assert reach.tilt(sim) == pytest.approx(0.0, abs=1e-6)
+    bad = "  - reach: {of: target.opening, to: wheelchair.mouth, within: 3 kg}\n"
+    _, diags = _task(tmp_path, "skill: pour_water.sct\nworld: kitchen\noutcomes:\n" + bad)
+    assert [(d.code, d.span.line) for d in diags] == [("task-value", 4)]
