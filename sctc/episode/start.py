@@ -105,9 +105,15 @@ def _ik(
     q0[robot.arm] = ARM_HOME
     ik = solve_ik(robot, H, q0, restarts=40, accept=accept)
     if not ik.converged:
+        if accept is not None and solve_ik(robot, H, q0, restarts=40).converged:
+            raise StartError(
+                f"every arm posture that reaches the start pose before {instance!r} puts the "
+                "arm into the seated user's keep-out volumes; move the object, or the chair, "
+                "in the world file so that the arm reaches it from the side"
+            )
         raise StartError(
-            f"no arm posture reaches the start pose before {instance!r} with the arm clear "
-            "of the user; move it closer to the wheelchair in the world file"
+            f"no arm posture reaches the start pose before {instance!r}; move it closer to "
+            "the wheelchair in the world file"
         )
     return ik.q[robot.arm]
 

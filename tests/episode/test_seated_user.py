@@ -89,7 +89,9 @@ def test_the_arm_is_stopped_at_the_keep_out_and_slow_near_the_face(tmp_path):
     assert v.max() <= 0.05 + 1e-6  # the commanded hand, under the face's speed bound
 
 
-@pytest.mark.parametrize("task", ["pour_water", "open_drawer", "open_door", "press_switch"])
+@pytest.mark.parametrize(
+    "task", ["pour_water", "open_drawer", "open_door", "press_switch", "open_cupboard"]
+)
 def test_every_bundled_task_starts_with_the_arm_clear_of_the_user(task):
     """The start postures come from IK that rejects postures inside the keep-out (the door's
     first solution put the upper arm 14 cm into the user's torso)."""
