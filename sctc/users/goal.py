@@ -179,6 +179,8 @@ class GoalIntent:
                  flow_s: float = 1.0, settle_s: float = 0.6) -> None:  # fmt: skip
         self.reach_speed, self.inside, self.still_m = reach_speed, inside, still_m
         self.flow_s, self.settle_s = flow_s, settle_s
+        # [m or rad] a trial that moves the quantity this far on by itself helps
+        self.clear_gain = 0.01
         self.aim, self.speed, self.max_lag, self.probe_push = aim, speed, max_lag, probe_push
         self.stall_s, self.back_s, self.probe_s = stall_s, back_s, probe_s
         self.patience_s, self.margin = patience_s, margin
@@ -352,9 +354,13 @@ class GoalIntent:
             # where it settles is not this trial's progress
             if t - t0 > 0.5 * self.settle_s:
                 self._best = max(self._best, sign * value)
+            self._probe[2] = value  # the trial's own progress counts from where it settled
         elif t - t0 >= self.probe_s + (0.0 if kept else self.settle_s):
-            # progress is beyond the best seen: winning back lost ground is none
-            if sign * value > self._best + 2e-3:  # it helps: keep pushing it
+            # progress is beyond the best seen: winning back lost ground is none. Or the
+            # trial itself moved it on clearly: against a spring (a door's closer), the
+            # quantity falls back between trials, and the best seen may never come again
+            gain = sign * (value - base)
+            if sign * value > self._best + 2e-3 or gain > self.clear_gain:  # it helps
                 self._best = sign * value
                 self._probe = [k, t, value, True]
                 self._failed = 0

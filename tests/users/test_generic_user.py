@@ -59,3 +59,38 @@ def test_generic_user_opens_the_drawer():
     res = ep.finish()
     assert res.success, res.metrics
     assert {"grasp", "pull"} <= set(res.metrics["phases_visited"])
+
+
+def _door_against_a_closer(clear_gain: float) -> float:
+    """The door's opening [rad] after 20 s of probing: channel 0 moves the hand's target
+    along the swing (0.1 rad/s pushed fully), channel 1 does nothing. The leaf follows the
+    target with a lag (0.5 s: the closer, the compliant hand) and still swings on from the
+    phase before (its run-out peaks above where the first trial settles)."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from sctc.users.goal import GoalIntent
+
+    mapping = np.zeros((6, 2))
+    mapping[0, 0] = mapping[1, 1] = 1.0
+    obs = SimpleNamespace(mapping=mapping, frames={}, target_pose=np.eye(4))
+    gi = GoalIntent()
+    gi.reset()
+    gi.clear_gain = clear_gain
+    target, angle, run_out, dt = 0.14, 0.14, 0.12, 0.01
+    for k in range(int(20 / dt)):
+        push = float(gi._probing(obs, angle + run_out, True, np.zeros(3), k * dt).v[0])
+        target = max(0.1, target + dt * 0.1 * push)  # the closed door stops the target
+        angle += dt * (target - angle) / 0.5
+        run_out *= 1.0 - dt / 0.8 if k > 50 else 1.0  # it swings on, then comes back
+    return angle
+
+
+def test_probing_keeps_a_channel_that_works_against_a_spring():
+    """A door's closer: the angle rises while the user pushes the right channel and falls
+    back between trials, so the best angle seen (in the last phase's run-out) may never
+    come again within a trial. A trial that itself moves the angle on clearly helps."""
+    assert _door_against_a_closer(0.01) > 0.6  # the user keeps pushing it open
+    # judged against the best seen only, every trial looks like winning back lost ground
+    assert _door_against_a_closer(float("inf")) < 0.3
