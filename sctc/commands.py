@@ -74,6 +74,12 @@ def _task_for(
         if task_name not in TASKS and res is not None and (world or binds):
             return _world_task(res.skill, path, world, binds or [])
     if task_name not in TASKS:
+        from sctc.episode.tasks import broken_tasks
+
+        if task_name in broken_tasks():
+            from sctc.episode.episode import _missing_task
+
+            raise EpisodeError(_missing_task(task_name, sorted(TASKS)))
         raise EpisodeError(
             f"no task runs skill `{task_name}`: run it in a world with --world FILE (its "
             "roles are bound by class), or name a task with --task "

@@ -106,8 +106,20 @@ def resolve_task(task: TaskSpec | str) -> TaskSpec:
         return task
     tasks = default_tasks()
     if task not in tasks:
-        raise EpisodeError(f"unknown task {task!r}: use one of {sorted(tasks)}")
+        raise EpisodeError(_missing_task(task, sorted(tasks)))
     return tasks[task]
+
+
+def _missing_task(name: str, known: list[str]) -> str:
+    """Why task ``name`` is not there: its file does not load (its diagnostics), or it is
+    unknown."""
+    from sctc.episode.tasks import broken_tasks
+
+    diags = broken_tasks().get(name)
+    if diags:
+        text = render_text(sorted(diags, key=sort_key), read_sources(diags)).rstrip()
+        return f"task `{name}` does not load:\n{text}"
+    return f"unknown task {name!r}: use one of {known}"
 
 
 def load_skill(task: TaskSpec, world: WorldFile, db: ObjectDB) -> CompiledSkill:

@@ -253,6 +253,14 @@ def parse_task(
         return None, diags
     skill = _skill_path(str(sk.value), Path(path))
     world, wd = load_world(str(wv.value), db, near=Path(path).resolve().parent)
+    if world is None and [d.code for d in wd] == ["cannot-read"]:  # say it where it is named
+        from sctc.objects.world import bundled_worlds
+
+        name = str(wv.value)
+        hint = did_you_mean(name, bundled_worlds()) or (
+            f"name a world file, or a bundled world: {', '.join(bundled_worlds())}"
+        )
+        wd = [error("unknown-world", f"no world `{name}`", wv.span, hint)]
     diags += wd
     if world is None or world.scene is None:
         if world is not None:
@@ -370,14 +378,23 @@ def load_task(path: str | Path, db: ObjectDB | None = None) -> TaskSpec:
     return task
 
 
-def load_tasks(db: ObjectDB | None = None) -> dict[str, TaskSpec]:
+def load_tasks(
+    db: ObjectDB | None = None, broken: dict[str, list[Diagnostic]] | None = None
+) -> dict[str, TaskSpec]:
     """Every task file on the search path, by name (a later folder's task of the same name
-    is an error, not a silent override)."""
+    is an error, not a silent override). With ``broken``, a file that does not load is
+    left out and its diagnostics are put there, by name, instead of raising: one broken
+    user file must not take every other task with it."""
     out: dict[str, TaskSpec] = {}
     for d in task_dirs():
         for f in sorted(d.glob("*.yaml")):
-            if f.stem in out:
-                raise TaskFileError([error("duplicate-task", f"task `{f.stem}` is defined twice",
-                                           Span(str(f), 1, 1))])  # fmt: skip
-            out[f.stem] = load_task(f, db)
+            try:
+                if f.stem in out:
+                    raise TaskFileError([error("duplicate-task", f"task `{f.stem}` is defined "
+                                               "twice", Span(str(f), 1, 1))])  # fmt: skip
+                out[f.stem] = load_task(f, db)
+            except TaskFileError as exc:
+                if broken is None:
+                    raise
+                broken[f.stem] = list(exc.diagnostics)
     return out

@@ -6,6 +6,7 @@ task whose one outcome is its own ``success`` phase (:func:`task_for_world`)."""
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
@@ -27,6 +28,9 @@ class Criterion(Protocol):
     def progress(self, sim: Simulation) -> float: ...
 
     def done(self, sim: Simulation) -> bool: ...
+
+
+_LOG = logging.getLogger("sctc.episode.tasks")
 
 
 @dataclass(frozen=True)
@@ -69,10 +73,26 @@ class TaskSpec:
 def default_tasks() -> dict[str, TaskSpec]:
     """A fresh registry of the task files on the search path (``models/tasks/*.yaml``, then
     each ``$SCTC_PATH`` root's ``tasks/``): outcomes hold per-episode state, so each run
-    gets its own."""
+    gets its own. A task file that does not load is left out, with a warning
+    (:func:`broken_tasks` says why)."""
     from sctc.episode.taskfile import load_tasks
 
-    return load_tasks()
+    broken: dict = {}
+    tasks = load_tasks(broken=broken)
+    for name, diags in broken.items():
+        d = diags[0]
+        where = f"{d.span.path}:{d.span.line}:{d.span.column}: " if d.span else ""
+        _LOG.warning("task `%s` is left out: %s%s", name, where, d.message)
+    return tasks
+
+
+def broken_tasks() -> dict[str, list]:
+    """The task files on the search path that do not load: name -> their diagnostics."""
+    from sctc.episode.taskfile import load_tasks
+
+    broken: dict = {}
+    load_tasks(broken=broken)
+    return broken
 
 
 TASKS: dict[str, TaskSpec] = default_tasks()

@@ -216,3 +216,17 @@ def test_a_reach_outcome_measures_distance_and_tilt(tmp_path):
     bad = "  - reach: {of: target.opening, to: wheelchair.mouth, within: 3 kg}\n"
     _, diags = _task(tmp_path, "skill: pour_water.sct\nworld: kitchen\noutcomes:\n" + bad)
     assert [(d.code, d.span.line) for d in diags] == [("task-value", 4)]
+
+
+def test_a_broken_task_file_leaves_the_others_and_says_why(tmp_path, monkeypatch):
+    import subprocess
+    import sys
+
+    (tmp_path / "tasks").mkdir()
+    (tmp_path / "tasks" / "half_written.yaml").write_text("skill: open_drawer.sct\nworld: drwer\n")
+    monkeypatch.setenv("SCTC_PATH", str(tmp_path))
+    assert "open_drawer" in default_tasks() and "half_written" not in default_tasks()
+    cmd = [sys.executable, "-m", "sctc.cli", "run", "half_written"]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert r.returncode != 0 and "task `half_written` does not load" in r.stderr
+    assert "half_written.yaml:2:8" in r.stderr and "Traceback" not in r.stderr
