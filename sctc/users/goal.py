@@ -360,10 +360,18 @@ class GoalIntent:
             # trial itself moved it on clearly: against a spring (a door's closer), the
             # quantity falls back between trials, and the best seen may never come again
             gain = sign * (value - base)
-            if sign * value > self._best + 2e-3 or gain > self.clear_gain:  # it helps
-                self._best = sign * value
+            beyond = sign * value > self._best + 2e-3
+            # a trial that climbs back to the best and stops there met a bound (it won back
+            # what a reverse trial lost); one that climbs but stays well short of it works
+            # against a spring, whose run-out set the best
+            sprung = gain > self.clear_gain and sign * value < self._best - 2 * self.clear_gain
+            if beyond or sprung:  # it helps
+                if beyond:  # real progress
+                    self._best = sign * value
+                    self._failed = 0
+                else:
+                    self._doubt = 1  # no second chance if it stops
                 self._probe = [k, t, value, True]
-                self._failed = 0
             elif kept and self._doubt < 1:  # it helped before: give it one more trial
                 self._doubt += 1
                 self._probe = [k, t, value, True]
