@@ -6,8 +6,10 @@ from pathlib import Path
 from typing import NamedTuple
 
 from sctc import ir
+from sctc.analyze import units as U
 from sctc.analyze.deep import deep_lint
 from sctc.analyze.lint import check_block_names, lint
+from sctc.analyze.plausible import check_plausible
 from sctc.analyze.program import Program, load_program
 from sctc.diagnostics import Diagnostic, error, sort_key
 from sctc.lower.skill import lower_skill
@@ -62,6 +64,21 @@ def _dedupe(diags: list[Diagnostic]) -> list[Diagnostic]:
             seen.add(key)
             out.append(d)
     return sorted(out, key=sort_key)
+
+
+def _masses(
+    skill: ir.Skill, db: ObjectDB, instance_classes: dict[str, str] | None
+) -> dict[str, float]:
+    """Each role's class ``mass`` [kg], where the class (or the bound instance's) has one."""
+    out = {}
+    for p in skill.parameters:
+        cls = (instance_classes or {}).get(p.name, p.cls)
+        if not db.has(cls):
+            continue
+        m = db.properties(cls).get("mass")
+        if m is not None and m.dim == U.MASS:
+            out[p.name] = m.value
+    return out
 
 
 def check_file(
@@ -132,6 +149,7 @@ def check_file(
         if skill is not None and run_lint:
             diags += lint(skill, root, used)
             diags += deep_lint(skill)
+            diags += check_plausible(skill, _masses(skill, db, instance_classes))
             if geometry and not any(d.is_error for d in diags):
                 diags += _geometry(path, db, skill, extra_roots)
     except Exception as exc:  # noqa: BLE001 - a bug in sctc is reported, never a traceback

@@ -28,6 +28,7 @@ from sctc.analyze.guards import dnf
 from sctc.diagnostics import Diagnostic, error, warning
 
 TOL = 1e-4  # [m or rad] a residual this small counts as satisfied
+HELD_RANGE = 0.25  # [m or rad] a two-sided hard range this narrow holds its direction
 
 
 @lru_cache(maxsize=1)
@@ -200,7 +201,9 @@ def _exp_so3(w: ca.SX) -> ca.SX:
 class PhaseProblem:
     """The hard constraints of one phase, as functions of a pose displacement ``d`` (6)."""
 
-    def __init__(self, phase: ir.Phase, compiled, sample: Sample, reach: bool):
+    def __init__(
+        self, phase: ir.Phase, compiled, sample: Sample, reach: bool, omit: int | None = None
+    ):
         from sctc.codegen.lower import Scope
         from sctc.geometry import Pose3
 
@@ -210,8 +213,8 @@ class PhaseProblem:
         self.H = Pose3(ca.mtimes(_exp_so3(self.d[3:6]), H0.R), H0.p + self.d[0:3])
         self.scope = Scope(self.H, ca.SX(ca.DM(sample.P)), compiled.layout)
         g, lo, hi = [], [], []
-        for c in phase.constraints:
-            if not c.softness.hard:
+        for i, c in enumerate(phase.constraints):
+            if not c.softness.hard or i == omit:
                 continue
             for row in self.scope.rows(c):
                 g.append(row.expr)
@@ -323,7 +326,7 @@ def check_geometry(
                     f"satisfies the hard constraints "
                     f"of phase `{p.name}` (closest: {min(empty):.3g} off, over {len(worlds)} "
                     "sampled worlds)",
-                    p.span,
+                    _culprit(p, compiled, worlds[0], reach),
                     "make a constraint soft, widen a range, or let the wheelchair follow "
                     "(`follow outside box(...)`)",
                 )
@@ -358,6 +361,35 @@ def check_geometry(
         if not phase_dead_axes(p):  # else the structural check already named the channel
             out += _dead_axes(p, compiled, worlds[0])
     return out
+
+
+def _channel_span(p: ir.Phase, channel: str) -> ir.Span | None:
+    """Where ``p`` maps ``channel`` (its first `map` of it), else the phase's header."""
+
+    def mentions(x: object) -> bool:
+        if isinstance(x, ir.Input):
+            return x.channel == channel
+        if isinstance(x, ir.NormalizedScalar):
+            return channel in x.channels
+        if isinstance(x, ir.Binary):
+            return mentions(x.left) or mentions(x.right)
+        return False
+
+    for m in p.mappings:
+        for i, term in enumerate(m.components):
+            if term is not None and mentions(term):
+                return m.span_of(i) or p.span
+    return p.span
+
+
+def _culprit(p: ir.Phase, compiled, sample: Sample, reach: bool) -> ir.Span | None:
+    """The span of the first hard constraint whose removal alone makes ``p`` feasible (the
+    statement at fault), else the phase's."""
+    for i, c in enumerate(p.constraints):
+        if c.softness.hard and getattr(c, "span", None) is not None:
+            if PhaseProblem(p, compiled, sample, reach, omit=i).min_violation() <= TOL:
+                return c.span
+    return p.span
 
 
 def _dead_axes(p: ir.Phase, compiled, sample: Sample) -> list[Diagnostic]:
@@ -401,12 +433,29 @@ def _dead_axes(p: ir.Phase, compiled, sample: Sample) -> list[Diagnostic]:
                         "dead-axis",
                         f"in phase `{p.name}`, channel {ch} moves the target only in "
                         "directions the hard constraints hold fixed: it does nothing",
-                        p.span,
+                        _channel_span(p, ch),
                         "map it to a direction the constraints leave free",
                     )
                 )
-    out += _undriven_translations(p, sample, null, channels_dirs)
+    # a two-sided hard range (a slab, a cylinder's tolerance band, its height bounds) holds
+    # its direction as well as an equality does: the target cannot drift along it
+    held = eq + [
+        i
+        for i, r in enumerate(ph.rows)
+        if r.hard and 1e-12 <= r.hi - r.lo <= HELD_RANGE and max(abs(r.lo), abs(r.hi)) < 1e19
+    ]
+    free = _null_space(J[held] if held and J.size else None)
+    out += _undriven_translations(p, sample, free, channels_dirs)
     return out
+
+
+def _null_space(J: np.ndarray | None) -> np.ndarray:
+    """An orthonormal basis (6 x k) of the displacements the rows of ``J`` leave free."""
+    if J is None or not J.shape[0]:
+        return np.eye(6)
+    _, sv, vt = np.linalg.svd(J)
+    rank = int((sv > 1e-9 * max(1.0, sv.max())).sum())
+    return vt[rank:].T
 
 
 def _undriven_translations(
@@ -429,7 +478,7 @@ def _undriven_translations(
                 "undriven-axis",
                 f"in phase `{p.name}`, the constraints leave the {name} "
                 "translation free but no input channel moves the target along it",
-                p.span,
+                p.mappings[0].span or p.span,
                 "map a channel to it (scaled down if it should move little), or constrain it",
             )
         )

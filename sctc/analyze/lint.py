@@ -67,6 +67,82 @@ def check_exits(skill: ir.Skill) -> list[Diagnostic]:
     return out
 
 
+def _ends(skill: ir.Skill) -> set[str]:
+    """Phases from which some phase that ends the skill can be reached."""
+    into: dict[str, list[str]] = {p.name: [] for p in skill.phases}
+    for p in skill.phases:
+        for t in p.transitions:
+            into.setdefault(t.target, []).append(p.name)
+    todo = [p.name for p in skill.phases if p.terminal is not None]
+    seen: set[str] = set()
+    while todo:
+        n = todo.pop()
+        if n not in seen:
+            seen.add(n)
+            todo += into.get(n, [])
+    return seen
+
+
+def check_trap_cycles(skill: ir.Skill) -> list[Diagnostic]:
+    """Phases the skill can enter but never leave for an end: each closed group is named,
+    with its transitions, at the first of them."""
+    ends, entered = _ends(skill), reachable(skill)
+    trapped = [p for p in skill.phases if p.name in entered and p.name not in ends]
+    names = {p.name for p in trapped}
+    out: list[Diagnostic] = []
+    done: set[str] = set()
+    for p in trapped:
+        if p.name in done or not p.transitions:
+            continue  # a phase without transitions is `no-exit`
+        group = _closed_group(skill, p.name, names)
+        if group is None:
+            continue  # it leads into another trapped group, which is reported itself
+        done |= group
+        members = [q for q in skill.phases if q.name in group]
+        moves = [(q, t) for q in members for t in q.transitions]
+        listed = ", ".join(
+            f"`{q.name} -> {t.target}`" + (f" (line {t.span.line})" if t.span else "")
+            for q, t in moves
+        )
+        first = min(
+            (t for _, t in moves if t.span is not None),
+            key=lambda t: (t.span.line, t.span.column),
+            default=None,
+        )
+        order = " and ".join(f"`{q.name}`" for q in members)
+        out.append(
+            error(
+                "no-way-to-end",
+                f"once entered, {order} lead only to each other and never to a phase that "
+                f"ends the skill: {listed}",
+                first.span if first is not None else members[0].span,
+                "add a transition from one of them to a phase marked `success` or `abort`",
+            )
+        )
+    return out
+
+
+def _closed_group(skill: ir.Skill, start: str, trapped: set[str]) -> set[str] | None:
+    """The phases mutually reachable with ``start``, if no transition leaves them."""
+    fwd = _reach_within(skill, start, trapped)
+    group = {n for n in fwd if start in _reach_within(skill, n, trapped)}
+    for n in group:
+        if any(t.target not in group for t in skill.phase(n).transitions):
+            return None
+    return group
+
+
+def _reach_within(skill: ir.Skill, start: str, allowed: set[str]) -> set[str]:
+    seen, todo = set(), [start]
+    while todo:
+        n = todo.pop()
+        if n in seen or n not in allowed:
+            continue
+        seen.add(n)
+        todo += [t.target for t in skill.phase(n).transitions]
+    return seen
+
+
 def _fixed_key(c: ir.Bound):
     if isinstance(c.expr, ir.Dof) and c.lo == c.hi:
         return (c.expr.subject, c.expr.dof, c.expr.ref)
@@ -189,6 +265,7 @@ def lint(skill: ir.Skill, module: A.Module, used_blocks: set[str]) -> list[Diagn
     checks: Iterable[list[Diagnostic]] = (
         check_reachability(skill),
         check_exits(skill),
+        check_trap_cycles(skill),
         check_fixed_values(skill),
         check_unused_blocks(module, used_blocks),
         check_channels(skill),

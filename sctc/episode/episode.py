@@ -54,6 +54,7 @@ from sctc.paths import skills_dir
 from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World, bind
 from sctc.sim import Simulation, SimulationWarning, is_held
 from sctc.sim.build import scene_source
+from sctc.sim.limits import JointLimitWatch
 from sctc.sim.user import KeepOut
 
 _LOG = logging.getLogger("sctc.episode")
@@ -286,6 +287,7 @@ class Episode:
         # the person in the chair: keep-out volumes and the speed bound near the face
         self.keep_out = KeepOut(sim.model) if sim.scene.user is not None else None
         self._near_face = False
+        self._limits = JointLimitWatch(sim.model)
         stack.bound_speed(None)
         self._n_safety0 = len(stack.safety.events)
         stack.reset_safety()
@@ -692,8 +694,12 @@ class Episode:
             self.trips += 1
             ev = stack.safety.events[-1] if stack.safety.events else None
             detail = f"force {ev.force:.1f} N > {ev.threshold:.1f} N" if ev else ""
+            stops = self._limits.at_limit(sim.data.qpos)
+            if stops:  # the stop's reaction, which the observer cannot tell from a contact
+                what = ", ".join(a.describe() for a in stops)
+                detail += f" with {what}: the arm cannot follow its target there"
             self.rec.event(t, "safety_trip", phase, detail)
-            self.stop("safety")
+            self.stop("joint_limit" if stops else "safety")
             return
         sim.apply(out)
         sim.step()
@@ -714,8 +720,14 @@ class Episode:
             self.rec.row(t, self.phase_index, u4, self.H_tar, out.H_cmd, out.H_tcp,
                          state.H_chair, out.wrench, mi, lq, bool(cmd.switch_mode))  # fmt: skip
         sim = self.sim
-        if k % self._perc_every == 0 and self._user_safety(t, phase):
-            return
+        if k % self._perc_every == 0:
+            reached, left = self._limits.update(sim.data.qpos)
+            for a in reached:
+                self.rec.event(t, "joint_limit", phase, a.describe())
+            for a in left:
+                self.rec.event(t, "joint_limit", phase, f"{a.joint} left its {a.side} limit")
+            if self._user_safety(t, phase):
+                return
         if k % self._perc_every == 0 and self.success_at is None and crit.done(sim):
             self.success_at = t
             self.rec.event(t, "success", phase, "criterion met in simulation")

@@ -7,7 +7,8 @@ import math
 
 from sctc import ir
 from sctc.analyze import units as U
-from sctc.diagnostics import did_you_mean, error, warning
+from sctc.analyze.plausible import implausible
+from sctc.diagnostics import did_you_mean, error
 from sctc.lower.exprs import span_of
 from sctc.lower.scope import ResolveError, moves_with_ee
 from sctc.parse import ast as A
@@ -99,16 +100,13 @@ class ConstraintLowering:
         return lo, hi
 
     def _degrees(self, value: float, want, got, expr) -> None:
-        if want == U.ANGLE and got in (None, U.ANGLE) and math.isfinite(value) and abs(value) > TAU:
-            unit = "rad" if got == U.ANGLE else "no unit"
-            self.diags.append(
-                warning(
-                    "degrees-as-radians",
-                    f"{value:g} rad is more than a full turn; is this in degrees ({unit} given)?",
-                    span_of(expr),
-                    f"write `{value:g} deg`",
-                )
-            )
+        """A bound or threshold of more than a full turn: a slip of `deg`."""
+        if want == U.ANGLE and got in (None, U.ANGLE):
+            num = expr.arg if isinstance(expr, A.UnOp) else expr
+            unit = num.unit if isinstance(num, A.Num) and num.unit else "rad"
+            d = implausible(value, U.ANGLE, unit, span_of(expr), "an angle")
+            if d is not None:
+                self.diags.append(d)
 
     def _check_subject(self, e: ir.Expr, s: A.ConstrainStmt) -> None:
         subjects = []

@@ -84,6 +84,7 @@ def bind_args(
                 return None
             bound[a.key] = a.value
     from sctc.analyze import units as U
+    from sctc.analyze.plausible import implausible
 
     for p in block.params:
         if p.type != "frame" and p.type not in U.TYPE_DIMS:
@@ -128,6 +129,11 @@ def bind_args(
                         )
                     )
                     return None
+                scale = U.parse_unit(num.unit)[0]
+                sign = -1.0 if isinstance(arg, A.UnOp) and arg.op == "-" else 1.0
+                slip = implausible(sign * num.value * scale, dim, num.unit, num.span, f"`{p.name}`")
+                if slip is not None:
+                    diags.append(slip)
     for p in block.params:
         if p.name not in bound:
             if p.default is None:

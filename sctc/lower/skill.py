@@ -7,6 +7,7 @@ import hashlib
 
 from sctc import ir
 from sctc.analyze import units as U
+from sctc.analyze.plausible import implausible
 from sctc.diagnostics import Diagnostic, did_you_mean, error, warning
 from sctc.lower.constraints import ConstraintLowering
 from sctc.lower.controller import KEEP_HAND, ControllerLowering
@@ -18,8 +19,17 @@ from sctc.objects.db import ObjectDB
 from sctc.parse import ast as A
 
 
+def _written_unit(e: A.Expr) -> str | None:
+    num = e.arg if isinstance(e, A.UnOp) else e
+    return num.unit if isinstance(num, A.Num) else None
+
+
 def _rate(el: ExprLowerer, e: A.Expr, dim: U.Dim, what: str) -> float:
-    return el.constant(e, dim, what)
+    v = el.constant(e, dim, what)
+    d = implausible(v, dim, _written_unit(e), span_of(e), what)
+    if d is not None:
+        el.diags.append(d)
+    return v
 
 
 class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
@@ -156,6 +166,8 @@ class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
             if fd.offset is not None or fd.rotated is not None:
                 xyz = self._vec3(fd.offset, U.LENGTH, "an offset") if fd.offset else (0, 0, 0)
                 rpy = self._vec3(fd.rotated, U.ANGLE, "a rotation") if fd.rotated else (0, 0, 0)
+                self._plausible_vec(fd.offset, xyz, U.LENGTH, "an offset")
+                self._plausible_vec(fd.rotated, rpy, U.ANGLE, "a rotation")
                 frame = ir.OffsetFrame(fd.name, frame, ir.Pose(xyz, rpy))
             elif fd.facing is None:
                 frame = ir.OffsetFrame(fd.name, base, ir.IDENTITY)
@@ -164,6 +176,17 @@ class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
             return
         scope.frames[fd.name] = frame
         scope.used_frames.discard(fd.name)
+
+    def _plausible_vec(self, v: A.Vec | None, vals, dim: U.Dim, what: str) -> None:
+        """One warning for the first implausible item of a written list (a unit slip)."""
+        if v is None:
+            return
+        for item, val in zip(v.items, vals):
+            unit = _written_unit(item) or v.unit
+            d = implausible(val, dim, unit, span_of(item), what)
+            if d is not None:
+                self.diags.append(d)
+                return
 
     def _vec3(self, v: A.Vec, dim: U.Dim, what: str) -> tuple[float, float, float]:
         vals = self._vector(v, dim, what)

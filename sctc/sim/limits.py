@@ -1,0 +1,72 @@
+"""The arm's joint limits, watched: a joint at its stop is its own event, not a contact.
+
+At a joint stop MuJoCo's limit constraint pushes back on the joint. The momentum observer
+cannot tell that torque from a contact's, so a target the arm cannot reach shows up as an
+"external force" near the stop. :class:`JointLimitWatch` names the joint instead.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import mujoco
+import numpy as np
+
+from sctc.sim.robot import ARM_JOINTS
+
+MARGIN = math.radians(1.0)  # [rad] this close to a stop counts as at it
+RELEASE = math.radians(2.0)  # [rad] and this far from it as away again
+
+
+class AtLimit(NamedTuple):
+    joint: str
+    side: str  # "lower" or "upper"
+    limit: float  # [rad]
+
+    def describe(self) -> str:
+        return f"{self.joint} at its {self.side} limit ({math.degrees(self.limit):.0f} deg)"
+
+
+class JointLimitWatch:
+    """Which of the arm's limited joints sit at a stop (with hysteresis between checks)."""
+
+    def __init__(self, model: mujoco.MjModel, joints: tuple[str, ...] = ARM_JOINTS) -> None:
+        rows = []
+        for name in joints:
+            j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+            if j < 0 or not model.jnt_limited[j]:
+                continue
+            lo, hi = model.jnt_range[j]
+            rows.append((name, int(model.jnt_qposadr[j]), float(lo), float(hi)))
+        self._names = [r[0] for r in rows]
+        self._adr = np.array([r[1] for r in rows], dtype=int)
+        self._lo = np.array([r[2] for r in rows])
+        self._hi = np.array([r[3] for r in rows])
+        self._at: dict[str, AtLimit] = {}
+
+    def at_limit(self, qpos: np.ndarray, margin: float = MARGIN) -> list[AtLimit]:
+        """The joints within ``margin`` [rad] of a stop now (no hysteresis)."""
+        q = qpos[self._adr]
+        out = []
+        for i in np.flatnonzero((q <= self._lo + margin) | (q >= self._hi - margin)):
+            low = q[i] <= self._lo[i] + margin
+            lim = self._lo[i] if low else self._hi[i]
+            out.append(AtLimit(self._names[i], "lower" if low else "upper", float(lim)))
+        return out
+
+    def update(self, qpos: np.ndarray) -> tuple[list[AtLimit], list[AtLimit]]:
+        """The joints that reached a stop and those that left one since the last call."""
+        now = {a.joint: a for a in self.at_limit(qpos)}
+        held = {a.joint for a in self.at_limit(qpos, RELEASE)}
+        reached = [a for j, a in now.items() if j not in self._at]
+        left = [a for j, a in self._at.items() if j not in held]
+        for a in reached:
+            self._at[a.joint] = a
+        for a in left:
+            del self._at[a.joint]
+        return reached, left
+
+    @property
+    def current(self) -> list[AtLimit]:
+        return list(self._at.values())
