@@ -143,6 +143,9 @@ class ControllerStack:
         self._hand_goal = np.zeros(len(HAND_ACTUATED))
         self._hand_ramping = False  # _hand_now has not reached _hand_goal yet
         self._H_tcp = np.eye(4)  # the measured tcp pose of the last control()
+        # the held object's weight [N]: the safety force is the observed external force net
+        # of it (a fixed array: sctc.native reads it)
+        self._weight = np.zeros(1)
         # the compiled cycle driving this stack (sctc.native), kept by run_closed_loop;
         # False: it cannot be built here
         self.native: object = None
@@ -166,6 +169,13 @@ class ControllerStack:
         self._obs_reset(state)
         self._started = True
         return H
+
+    def hold_weight(self, mass: float) -> None:
+        """The hand holds an object of ``mass`` [kg] (0: none): the safety force is the
+        measured external force net of its weight. Only a downward force is discounted, and
+        at most the weight: an object still resting on the table weighs nothing in the
+        hand, and a contact pushing the hand up is never discounted."""
+        self._weight[0] = 9.81 * max(float(mass), 0.0)
 
     def bound_speed(self, linear: float | None) -> None:
         """Cap the interpolator's linear speed at ``linear`` [m/s] (None: its own limit).
@@ -352,6 +362,8 @@ class ControllerStack:
         """The cycle's safety check and output, after ``control`` and ``observe`` (whose
         results these are; ``time`` [s] is the measured state's)."""
         fx, fy, fz = wrench[:3].tolist()
+        if fz < 0.0:  # at most the weight, and only downwards: it may rest on the table
+            fz = fz + min(-fz, float(self._weight[0]))
         force = math.sqrt(fx * fx + fy * fy + fz * fz)
         H = self._H_tcp
         if self.safety.check(force, params.safety_force, time, phase):

@@ -20,6 +20,7 @@ from typing import NamedTuple
 import numpy as np
 
 from sctc import artifact
+from sctc.analyze import units as U
 from sctc.codegen import compile_skill
 from sctc.codegen.compile import CompiledSkill
 from sctc.control.whole_body import BaseCommand
@@ -270,6 +271,13 @@ class Episode:
         skill = load_skill(task, wfile, db)
         self.skill = skill
         classes = {r: wfile.instance(i).cls for r, i in task.binding}
+        # each role's known mass [kg]: the safety force is net of a held object's weight
+        self._masses = {
+            r: m.value
+            for r, c in classes.items()
+            if db.has(c) and (m := db.properties(c).get("mass")) is not None and m.dim == U.MASS
+        }
+        self._held_mass = 0.0
         placements = _placements(wfile)
         self.offsets: tuple[Offset, ...] = ()
         if vary_seed is not None:  # the task's placement ranges, drawn from the seed
@@ -721,6 +729,7 @@ class Episode:
                          state.H_chair, out.wrench, mi, lq, bool(cmd.switch_mode))  # fmt: skip
         sim = self.sim
         if k % self._perc_every == 0:
+            self._hold_weight()
             reached, left = self._limits.update(sim.data.qpos)
             for a in reached:
                 self.rec.event(t, "joint_limit", phase, a.describe())
@@ -747,6 +756,18 @@ class Episode:
                     "realtime": self.realtime_factor,
                 }  # fmt: skip
             )
+
+    def _hold_weight(self) -> None:
+        """The safety force is the external force net of the held objects' known weight."""
+        sim = self.sim
+        m = sum(
+            mass
+            for r, mass in self._masses.items()
+            if is_held(sim.model, sim.data, self.inst_of[r])
+        )
+        if m != self._held_mass:
+            self._held_mass = m
+            self.stack.hold_weight(m)
 
     def _user_safety(self, t: float, phase: str) -> bool:
         """The person in the chair: a trip when the arm is inside a keep-out volume, and

@@ -6,8 +6,7 @@ import dataclasses
 
 from sctc import ir
 from sctc.analyze import units as U
-from sctc.analyze.plausible import GRAVITY
-from sctc.diagnostics import did_you_mean, error, warning
+from sctc.diagnostics import did_you_mean, error
 from sctc.lower.expand import Flat
 from sctc.lower.scope import ResolveError
 from sctc.parse import ast as A
@@ -16,7 +15,6 @@ HAND_CONFIGURATIONS = ("open", "ready", "power", "pinch", "hook", "hold", "relax
 # A phase without a `hand` line keeps the hand as the previous phase left it (an object in
 # hand stays grasped until a phase opens the hand): the runtime resolves "keep".
 KEEP_HAND = ir.HandCommand("keep")
-SAFETY_MARGIN = 5.0  # [N] a safety threshold needs this much above the held object's weight
 
 
 class ControllerLowering:
@@ -27,7 +25,6 @@ class ControllerLowering:
     ) -> ir.ControllerParams:
         c = base
         hand = base.hand
-        safety_span = getattr(self, "_skill_safety_span", None)
         joints = dict(hand.joints)
         jstiff = dict(hand.joint_stiffness)
         for f in flat:
@@ -51,10 +48,6 @@ class ControllerLowering:
                             error("bad-force", "the safety threshold is positive", s.span)
                         )
                     c = dataclasses.replace(c, safety_force=v)
-                    if skill_level:
-                        self._skill_safety_span = s.span
-                    else:
-                        safety_span = s.span
                 elif isinstance(s, A.StiffnessStmt):
                     tr, rot = list(c.translational_stiffness), list(c.rotational_stiffness)
                     for key, e in s.items:
@@ -174,26 +167,4 @@ class ControllerLowering:
         hand = dataclasses.replace(
             hand, joints=tuple(joints.items()), joint_stiffness=tuple(jstiff.items())
         )
-        if not skill_level and safety_span is not None:
-            self._check_safety_margin(c.safety_force, hand, safety_span)
         return dataclasses.replace(c, hand=hand)
-
-    def _check_safety_margin(self, threshold: float, hand: ir.HandCommand, span) -> None:
-        """A safety threshold the held object's own weight nearly reaches: the measured
-        external force includes that weight, and the arm's motion adds to it."""
-        held = hand.grasp or next((r for r, v in self.scope.roles.items() if v.in_hand), None)
-        prop = self.scope.property(held, "mass") if held else None
-        if prop is None or prop.dim != U.MASS:
-            return
-        w = prop.value * GRAVITY
-        if threshold < w + SAFETY_MARGIN:
-            self.diags.append(
-                warning(
-                    "force-below-weight",
-                    f"the safety threshold of {threshold:g} N leaves {threshold - w:.1f} N "
-                    f"above the held `{held}`'s weight ({w:.1f} N), which the measured "
-                    "external force includes",
-                    span,
-                    f"raise it to at least {w + SAFETY_MARGIN:.0f} N",
-                )
-            )

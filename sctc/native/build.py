@@ -153,6 +153,7 @@ def _open(path: Path) -> ctypes.CDLL:
         ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,  # chair, yaw, prev v/w
         vp, vp, dp, dp, vp, vp, dp, dp,  # law fn, work, in, out; observer fn, work, in, out
         vp, vp,  # the stack's ramped hand targets and their goal
+        vp,  # the held object's weight [N] (discounted from the observed force)
         ctypes.c_char_p, ctypes.c_int,  # error message buffer
     ]  # fmt: skip
     dll.sctc_cycle_free.restype = None

@@ -83,6 +83,7 @@ struct Cycle {
   double *o_M, *o_Mp, *o_tau, *o_nle, *o_state;
   double *s_state, *s_F;
   double *hand_now, *hand_goal, *l_hand;  // the stack's ramped hand targets, goal [rad]
+  const double* weight;  // the held object's weight [N]: the safety force is net of it
   std::string error;
 };
 
@@ -101,8 +102,8 @@ void* sctc_cycle_new(const char* model_text, const mjModel* m, mjData* d, int tc
                      int chair_site, int yaw_adr, int prev_v, int prev_w, void* law_fn,
                      void* law_work, double* const* law_in, double* const* law_out,
                      void* obs_fn, void* obs_work, double* const* obs_in,
-                     double* const* obs_out, double* hand_now, double* hand_goal, char* err,
-                     int err_len) {
+                     double* const* obs_out, double* hand_now, double* hand_goal,
+                     const double* weight, char* err, int err_len) {
   auto fail = [&](const std::string& why) -> void* {
     if (err != nullptr && err_len > 0) {
       std::strncpy(err, why.c_str(), static_cast<size_t>(err_len) - 1);
@@ -166,6 +167,7 @@ void* sctc_cycle_new(const char* model_text, const mjModel* m, mjData* d, int tc
   c->l_hand = law_in[13];
   c->hand_now = hand_now;
   c->hand_goal = hand_goal;
+  c->weight = weight;
   // -> tau, IPt_next, ipv_next, base, hand_tau, F
   c->r_tau = law_out[0];
   c->r_IP = law_out[1];
@@ -259,7 +261,11 @@ static int step(Cycle& c, double threshold, int busy, double ramp, double* force
   }
   if (c.obs() != 0) return -1;
   std::memcpy(c.o_state, c.s_state, 2 * kRows * sizeof(double));
-  const double fx = c.s_F[0], fy = c.s_F[1], fz = c.s_F[2];
+  // the external force net of the held object's weight (ControllerStack.finish)
+  // (at most the weight, and only downwards: the object may still rest on the table)
+  const double fx = c.s_F[0], fy = c.s_F[1];
+  double fz = c.s_F[2];
+  if (fz < 0.0) fz = fz + std::fmin(-fz, c.weight[0]);
   const double force = std::sqrt(fx * fx + fy * fy + fz * fz);
   *force_out = force;
   if (busy != 0 || force > threshold) return 1;

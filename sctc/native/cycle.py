@@ -89,7 +89,8 @@ class NativeCycle:
             int(ix.chair_site), int(ix.qpos[2]), WB.index("prev_v"), WB.index("prev_w"),
             fn(law_so, "sctc_law"), fn(law_so, "sctc_law_work"), k[6], k[7],
             fn(obs_so, "sctc_observer"), fn(obs_so, "sctc_observer_work"), k[8], k[9],
-            stack._hand_now.ctypes.data, stack._hand_goal.ctypes.data, err, len(err),
+            stack._hand_now.ctypes.data, stack._hand_goal.ctypes.data,
+            stack._weight.ctypes.data, err, len(err),
         )  # fmt: skip
         if not self._handle:
             raise NativeUnavailable(f"the native cycle refused the scene: {err.value.decode()}")
