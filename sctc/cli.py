@@ -217,6 +217,11 @@ def cmd_objects(args) -> int:
     if diags:
         _print_diags(diags, read_sources(diags), "text")
         return 1
+    if args.markdown:
+        from sctc.objects.reference import classes_markdown
+
+        sys.stdout.write(classes_markdown(db))
+        return 0
     for n in args.names:
         if not db.has(n):
             hint = did_you_mean(n, db.names) or f"classes: {', '.join(sorted(db.names))}"
@@ -393,6 +398,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("names", nargs="*", metavar="CLASS", help="only these classes (or builders)")
     c.add_argument(
         "--builders", action="store_true", help="the parametric models and their parameters"
+    )
+    c.add_argument(
+        "--markdown", action="store_true", help="the reference of docs/objects.md, in Markdown"
     )
     add_objects_option(c)
     c.set_defaults(fn=cmd_objects)

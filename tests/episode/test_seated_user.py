@@ -80,8 +80,8 @@ def test_the_arm_is_stopped_at_the_keep_out_and_slow_near_the_face(tmp_path):
     res = run_episode(task, make_user("semg", 1), seed=1, out_dir=tmp_path / "run")
     assert not res.success and res.reason == "safety"
     events = json.loads((tmp_path / "run" / "events.json").read_text())
-    kinds = [e["kind"] for e in events]
-    assert kinds[0] == "face_zone" and "speed bounded to 5 cm/s" in events[0]["detail"]
+    zone = [e for e in events if e["kind"] == "face_zone"]  # (joint_limit events besides)
+    assert zone and "speed bounded to 5 cm/s" in zone[0]["detail"]
     trip = next(e for e in events if e["kind"] == "safety_trip")
     assert trip["detail"].startswith("keep-out: ") and "inside the user's" in trip["detail"]
     log = np.load(tmp_path / "run" / "log.npz")
