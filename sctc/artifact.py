@@ -90,6 +90,7 @@ def manifest(skill: CompiledSkill) -> dict:
                 "autos": [{"duration": a.duration, "s": list(a.s)} for a in p.autos],
                 "controller": p.controller,
                 "exits": list(p.exits),
+                "drive_timeout": p.drive_timeout,
                 "functions": {k: f"functions/{p.name}/{k}.casadi" for k in sorted(p.functions)},
             }
         )
@@ -258,6 +259,7 @@ def load(path: str | os.PathLike, use_c: bool = False) -> CompiledSkill:
                 terminal=p["terminal"],
                 controller=p["controller"],
                 exits=tuple(p.get("exits", ())),
+                drive_timeout=p.get("drive_timeout"),
             )
         )
     iface = m["interface"]

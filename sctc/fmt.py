@@ -97,6 +97,8 @@ def stmt(s: A.Stmt) -> str:
         return out
     if isinstance(s, A.AutoStmt):
         return f"auto move {s.target.dotted} by {expr(s.by)} within {expr(s.within)}"
+    if isinstance(s, A.AutoDriveStmt):
+        return f"auto drive to {s.target.dotted} within {expr(s.within)}"
     if isinstance(s, A.HandStmt):
         if s.joint is not None:
             out = f"hand joint {s.joint} = {expr(s.value)}"  # type: ignore[arg-type]

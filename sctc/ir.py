@@ -362,6 +362,17 @@ class AutoMotion:
     span: Span | None = None
 
 
+@dataclass(frozen=True)
+class AutoDrive:
+    """The chair parks itself at ``goal``: its origin on the frame's origin, its heading along
+    the frame's x, within ``timeout`` [s] (``auto done`` once it stands there). The arm rides
+    along; the user's input is ignored while it drives."""
+
+    goal: FrameExpr
+    timeout: float
+    span: Span | None = None
+
+
 # --------------------------------------------------------------------------- guards
 
 
@@ -486,6 +497,7 @@ class Phase:
     blocks: tuple[str, ...] = ()  # names of the blocks this phase uses, for reports
     extends: str | None = None
     span: Span | None = None
+    drive: AutoDrive | None = None
 
 
 @dataclass(frozen=True)

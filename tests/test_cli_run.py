@@ -147,8 +147,16 @@ def test_a_user_class_from_objects_dir_reaches_the_run(tmp_path):
 
 
 def test_a_start_the_arm_cannot_reach_is_a_message_not_a_traceback(tmp_path):
-    # seed 8 of the door's placement ranges puts the handle out of the arm's reach at start
-    r = _sctc("run", str(skills_dir() / "open_door.sct"), "--user", "semg", "--seed", "8",
-              "--vary", "--max-time", "1", "--out", str(tmp_path))  # fmt: skip
+    # a world that starts the hand before a handle 2.5 m away
+    world = tmp_path / "far.yaml"
+    world.write_text(
+        "scene: door\n"
+        "objects:\n"
+        "  door: {class: door, xyz: [2.5, -0.38, 0]}\n"
+        "  doorway: {class: doorway, xyz: [2.5, -0.38, 0]}\n"
+        "start: {before: door, back: 20 cm}\n"
+    )
+    r = _sctc("run", str(skills_dir() / "open_door.sct"), "--world", str(world), "--user",
+              "semg", "--max-time", "1", "--out", str(tmp_path / "run"))  # fmt: skip
     assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr
     assert "no arm posture reaches the start pose before 'door'" in r.stderr

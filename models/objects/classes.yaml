@@ -97,6 +97,9 @@ doorway:
     passage: {xyz: [-0.02, 0.38, 0]}
     beyond: {xyz: [1.0, 0.38, 0]}
     hinge: {xyz: [0, 0, 1.0]}  # the hinge axis at handle height, z up (what perception tracks)
+    # where a chair stands to open the door: centred on the opening, its front 12 cm from the
+    # closed leaf, facing the passage
+    stand: {xyz: [-0.67, 0.38, 0]}
 
 wheelchair:
   doc: EDAN's power wheelchair and the person seated in it; origin at floor level in the

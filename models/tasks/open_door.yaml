@@ -1,10 +1,10 @@
-# Open the door and go through (the paper's Fig. 5 and 8): the hand starts before the
-# handle; done when the door has stood open (1 rad) and the chair's rear end, 55 cm behind
-# its centre, is 10 cm past the doorway's plane.
+# Open the door and go through (the paper's Fig. 5 and 8): the chair stops short of the
+# door, somewhere (`vary`), with the arm in its pre-grasp posture (the world's start); done
+# when the door has stood open (1 rad) and the chair's rear end, 55 cm behind its centre, is
+# 10 cm past the doorway's plane.
 skill: open_door.sct
 world: door
 bind: {door: door, doorway: doorway}
-start: {before: door, back: 20 cm}
 # what a camera sees: the handle and the frame's hinge at the arm's height (a 5 deg error
 # about a floor-level site would move the perceived handle by 10 cm)
 tracked: {door: handle, doorway: hinge}

@@ -153,7 +153,7 @@ def phase_bounds(p: ir.Phase) -> dict:
 def entry_atoms(p: ir.Phase) -> list[Atom]:
     """What holds on the cycle a phase is entered: no time has passed, no auto motion is done."""
     atoms = [Atom(ir.TimeInPhase(), Interval(0.0, 0.0))]
-    if p.auto:
+    if p.auto or p.drive is not None:
         atoms.append(Atom(None, None, ("auto", False)))
     return atoms
 

@@ -245,7 +245,7 @@ def check_auto_done(skill: ir.Skill) -> list[Diagnostic]:
     """``auto done`` in a phase with no ``auto move`` is true from the phase's first cycle."""
     out = []
     for p in skill.phases:
-        if p.auto:
+        if p.auto or p.drive is not None:
             continue
         for t in p.transitions:
             for a in _auto_dones(t.guard):

@@ -32,6 +32,8 @@ class CompiledPhase:
     controller: dict = field(default_factory=dict)
     # the exits as a user reads them (sctc.codegen.goals): JSON, per transition
     exits: tuple[dict, ...] = ()
+    # ``auto drive``: the time limit [s] of the chair's parking (its goal: "drive_goal")
+    drive_timeout: float | None = None
 
 
 @dataclass(frozen=True)
@@ -132,6 +134,7 @@ def compile_skill(
                 terminal=p.terminal,
                 controller=_jsonable(dataclasses.asdict(p.controller)),
                 exits=ex,
+                drive_timeout=p.drive.timeout if p.drive is not None else None,
             )
         )
     return CompiledSkill(

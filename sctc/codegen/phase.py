@@ -13,6 +13,7 @@ Functions (poses are 16-vectors, 4x4 column-major; ``P`` is the :class:`ParamLay
   (0: none), one 0/1 per transition and the value of each compared expression
   (depth-first order).
 * ``hmap(H_prev, P) -> H_im``: Algorithm 1 alone.
+* ``drive_goal(H, P) -> H_goal``: where the chair parks (phases with ``auto drive`` only).
 
 QP (decision ``z = [delta(6), slack(n_soft)]``): ``min 1/2 z'Qz + q'z`` with
 ``Q = diag(2 w_pose^2, 2 w_slack)`` and ``q = [-2 w_pose^2 * delta_im, 0]``;
@@ -227,6 +228,15 @@ def compile_phase(
             f"{phase.name}_hmap", [Hprev_s, P], [Him_s], ["H_prev", "P"], ["H_im"], opts
         ),
     }
+    if phase.drive is not None:  # where the chair parks: the goal frame's world pose
+        fns["drive_goal"] = ca.Function(
+            f"{phase.name}_drive_goal",
+            [Hs, P],
+            [gscope.frame(phase.drive.goal).flat()],
+            ["H", "P"],
+            ["H_goal"],
+            opts,
+        )
     return PhaseFunctions(phase.name, fns, tuple(infos), n_soft, hessian)
 
 

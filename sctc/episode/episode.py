@@ -23,6 +23,7 @@ from sctc import artifact
 from sctc.analyze import units as U
 from sctc.codegen import compile_skill
 from sctc.codegen.compile import CompiledSkill
+from sctc.control.parking import Parking
 from sctc.control.whole_body import BaseCommand
 from sctc.diagnostics import has_errors, read_sources, render_text, sort_key
 from sctc.episode.manual import MODES, ManualConfig, ManualControl
@@ -332,7 +333,10 @@ class Episode:
             if native and self.rt.native is not None:
                 self._nrt = _native_runtime(self.rt, sim, stack)
             self.phase_names = tuple(p.name for p in skill.phases)
+            # phases whose `auto drive` parks the chair (they run in Python, cycle by cycle)
+            self._drives = tuple(p.drive_timeout for p in skill.phases)
         else:
+            self._drives = ()
             cfg = manual or ManualConfig(safety_force=task.safety_force)
             self.manual_ctl = ManualControl(H_start, cfg, closed=bool(self.held))
             self.phase_names = tuple(f"manual:{m}" for m in MODES)
@@ -380,6 +384,7 @@ class Episode:
         self.finished = False
         self.drive: tuple[float, float] | None = None
         self.hold = False
+        self._parking: Parking | None = None  # the chair parks itself (`auto drive`)
         self._base = BaseOverride()
         self._H_chair_prev = sim.state().H_chair
 
@@ -467,6 +472,30 @@ class Episode:
                 break
             m += 1
         return m
+
+    def _park(self, state, t: float) -> None:
+        """The current phase's ``auto drive``: this cycle's chair command towards its goal,
+        which the runtime learns it has reached (``auto done``)."""
+        rt = self.rt
+        timeout = self._drives[rt.phase_index] if self._drives else None
+        if timeout is None:  # the phase that drove the chair has ended
+            self._parking, self.drive = None, None
+            return
+        goal = rt.drive_goal()
+        if self._parking is None:
+            self._parking = Parking()
+            gx, gy = goal[0, 3], goal[1, 3]
+            self.rec.event(t, "drive", rt.phase, f"parking at ({gx:.3f}, {gy:.3f}) m")
+        if rt.t_phase > timeout:
+            if self.drive != (0.0, 0.0):
+                self.rec.event(t, "drive", rt.phase, f"not parked within {timeout:g} s: stopped")
+            self.drive = (0.0, 0.0)
+            return
+        cmd = self._parking.compute_command(state.H_chair, goal)
+        self.drive = (cmd.forward, cmd.yaw_rate)
+        if cmd.arrived and not rt._drive_done:
+            self.rec.event(t, "drive", rt.phase, "parked")
+        rt.drive_arrived(cmd.arrived)
 
     def _native_ok(self) -> bool:
         return (self._nrt is not None and not self.finished and self.drive is None
@@ -578,6 +607,8 @@ class Episode:
                 self._rejected = bad
         cmd = self.cmd
         ch, trigger = self._ch, self._trigger
+        if self._parking is not None or (self._drives and self._drives[self.rt.phase_index]):
+            self._park(state, t)
         if self.drive is not None or self.hold:
             ch, trigger = (0.0,) * len(ch), False
         self.channels = ch

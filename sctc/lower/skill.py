@@ -312,6 +312,7 @@ class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
         constraints: list[ir.Constraint] = []
         transitions: list[ir.Transition] = []
         autos: list[ir.AutoMotion] = []
+        drive: ir.AutoDrive | None = None
         blocks: list[str] = []
         for f in flat:
             for b in f.blocks:
@@ -330,9 +331,25 @@ class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
                     transitions.append(self._transition(s, table))
                 elif isinstance(s, A.AutoStmt):
                     autos.append(self._auto(s))
+                elif isinstance(s, A.AutoDriveStmt):
+                    if drive is not None:
+                        raise ResolveError(
+                            error("several-drives", "a phase drives the chair once", s.span)
+                        )
+                    drive = self._auto_drive(s)
             except ResolveError as exc:
                 self.diags.append(exc.diag)
         controller = self._controller(flat, defaults)
+        if drive is not None and autos:
+            self.diags.append(
+                error(
+                    "drive-and-move",
+                    "a phase either moves the hand (`auto move`) or drives the chair "
+                    "(`auto drive`), not both",
+                    drive.span,
+                    "split it into two phases, one after the other (`-> next when auto done`)",
+                )
+            )
         if pd.terminal and transitions:
             self.diags.append(
                 warning(
@@ -353,6 +370,7 @@ class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
             tuple(blocks),
             pd.extends,
             pd.span,
+            drive,
         )
 
     # ------------------------------------------------------------------ mappings
@@ -436,6 +454,15 @@ class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
                 error("bad-duration", "the duration must be positive", span_of(s.within))
             )
         return ir.AutoMotion(frame, dof, amount, dur, s.span)
+
+    def _auto_drive(self, s: A.AutoDriveStmt) -> ir.AutoDrive:
+        goal = self.scope.frame_only(s.target)
+        dur = self.el.constant(s.within, U.TIME, "the time limit")
+        if dur <= 0:
+            raise ResolveError(
+                error("bad-duration", "the time limit must be positive", span_of(s.within))
+            )
+        return ir.AutoDrive(goal, dur, s.span)
 
     # ------------------------------------------------------------------ controller
 

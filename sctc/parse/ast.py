@@ -165,6 +165,16 @@ class AutoStmt:
 
 
 @dataclass(frozen=True)
+class AutoDriveStmt:
+    """``auto drive to FRAME within T``: the chair parks itself at ``FRAME`` (its origin on
+    the frame's origin, its heading along the frame's x) within ``T``; the arm rides along."""
+
+    target: Ref
+    within: Expr
+    span: Span
+
+
+@dataclass(frozen=True)
 class HandStmt:
     configuration: str
     grasp: str | None
@@ -213,6 +223,7 @@ Stmt = Union[
     UseStmt,
     TransitionStmt,
     AutoStmt,
+    AutoDriveStmt,
     HandStmt,
     SafetyStmt,
     StiffnessStmt,

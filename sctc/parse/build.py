@@ -173,6 +173,9 @@ class AstBuilder(Transformer):
     def auto_stmt(self, meta, ch):
         return A.AutoStmt(ch[0], ch[1], ch[2], self._span(meta))
 
+    def auto_drive(self, meta, ch):
+        return A.AutoDriveStmt(ch[0], ch[1], self._span(meta))
+
     def hand_stmt(self, meta, ch):
         config, grasp, stiffness = ch
         return A.HandStmt(

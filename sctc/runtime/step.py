@@ -210,6 +210,18 @@ class BoundSkill:
         """Put the target at pose ``H`` (4x4 world), e.g. carried along by the wheelchair."""
         self.H_prev[:] = _pose16(H, "target pose")
 
+    def drive_goal(self) -> np.ndarray | None:
+        """Where the current phase's ``auto drive`` parks the chair (4x4 world, from the
+        perceived objects), or None if the phase does not drive it."""
+        f = self.skill.phases[self.phase_index].functions.get("drive_goal")
+        if f is None:
+            return None
+        return np.array(f(self.H_prev, self.P)).reshape(4, 4, order="F")
+
+    def drive_arrived(self, arrived: bool) -> None:
+        """The chair stands at the drive's goal (``auto done`` from the next cycle on)."""
+        self._drive_done = bool(arrived)
+
     def guard_values(self) -> tuple[tuple[str, ...], np.ndarray, np.ndarray]:
         """Current phase at the current target: (transition targets, fire 0/1 per
         transition, value of each compared guard expression in depth-first order)."""
@@ -225,12 +237,17 @@ class BoundSkill:
         self.t_phase = 0.0
         ph = self.skill.phases[index]
         self._durations = [a.duration for a in ph.autos]
+        self._drive_done = False
         self._event("phase_entered", why)
 
     def _auto(self) -> float:
         """Fill the auto-motion slots of P for this cycle; returns the progress."""
         ph = self.skill.phases[self.phase_index]
         P, t, dt = self.P, self.t_phase, self.cfg.dt
+        if ph.drive_timeout is not None:  # the chair parks: done when it stands there
+            P[self._i_active] = 0.0 if self._drive_done else 1.0
+            P[self._i_done] = 1.0 if self._drive_done else 0.0
+            return 1.0 if self._drive_done else 0.0
         if not ph.autos:
             P[self._i_active] = 0.0
             P[self._i_done] = 1.0

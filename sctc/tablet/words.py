@@ -57,6 +57,11 @@ def auto_words(a: ir.AutoMotion, what: str) -> str:
 def phase_words(p: ir.Phase, what: str) -> list[str]:
     """The phase's mappings in words; automatic motions and trigger-only phases say so."""
     out = [auto_words(a, what) for a in p.auto]
+    if p.drive is not None:
+        out.append(
+            f"automatic: the chair lines up at {describe.frame_name(p.drive.goal)}, "
+            "the arm riding along; no input needed"
+        )
     for m in p.mappings:
         out += mapping_words(m, what)
     if not out:

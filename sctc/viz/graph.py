@@ -32,6 +32,8 @@ def phase_lines(p: ir.Phase) -> list[str]:
     out: list[str] = []
     for a in p.auto:
         out.append(describe.auto_line(a))
+    if p.drive is not None:
+        out.append(f"auto: the chair parks at {describe.frame_name(p.drive.goal)}")
     for m in p.mappings:
         out += describe.mapping_lines(m)
     for c in p.constraints:

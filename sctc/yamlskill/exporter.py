@@ -211,6 +211,8 @@ def _phase(p: A.PhaseDef) -> dict:
             "by": _si(a.by),
             "within": _si(a.within),
         }
+    for a in (s for s in p.body if isinstance(s, A.AutoDriveStmt)):
+        d["auto_drive"] = {"to": list(a.target.parts), "within": _si(a.within)}
     cons = []
     for s in p.body:
         if isinstance(s, A.ConstrainStmt):

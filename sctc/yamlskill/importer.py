@@ -38,6 +38,7 @@ STATE_KEYS = {
     "transitions",
     "controller",
     "auto",
+    "auto_drive",
     "use",
     "constraints",
 }
@@ -666,6 +667,13 @@ class Importer:
                     _num(self._need(a, "by"), DOF_UNITS[dof]),
                     _num(self._need(a, "within"), "s"),
                     a.span,
+                )
+            )
+        if st.get("auto_drive") is not None:
+            a = st.get("auto_drive")
+            body.append(
+                A.AutoDriveStmt(
+                    _frame_ref(self._need(a, "to")), _num(self._need(a, "within"), "s"), a.span
                 )
             )
         for key in ("active_constraints", "constraints"):

@@ -56,10 +56,11 @@ def test_open_door_reaches_the_push(tmp_path):
     from sctc.users.factory import make_user
 
     r = run_episode("open_door", make_user("spacemouse", 0), seed=0, out_dir=tmp_path,
-                    max_time_s=8.0, hook=hook)  # fmt: skip
+                    max_time_s=10.0, hook=hook)  # fmt: skip
     m, log, events = _check_files(tmp_path)
     entered = [e["phase"] for e in events if e["kind"] == "phase_entered"]
-    assert entered[:3] == ["grasp", "push", "release"], entered  # the handle, then the leaf
+    # the chair lines up, the hand takes the handle, then pushes the leaf
+    assert entered[:4] == ["approach", "grasp", "push", "release"], entered
     assert max(angle) > 0.15  # the door is opening
     assert m["safety_trips"] == 0 and r.metrics is not None
 
