@@ -78,13 +78,14 @@ def episode_speed(task: str, seed: int = 1, max_time_s: float | None = None,
 
 def episodes_section(quick: bool = False, progress: Callable[[str], None] | None = None,
                      seed: int = 1) -> dict:  # fmt: skip
-    """Every bundled task's episode (``quick``: its first 3 simulated seconds)."""
+    """Every bundled task's episode (``quick``: its first 5 simulated seconds; the door's
+    first 1.5 s line the chair up, in Python)."""
     out = {}
     for task in TASKS:
         if progress:
             progress(f"episodes.{task}")
         try:
-            out[task] = episode_speed(task, seed, 3.0 if quick else None)
+            out[task] = episode_speed(task, seed, 5.0 if quick else None)
         except Exception as exc:  # noqa: BLE001 - a failing task is reported, not fatal
             out[task] = {"error": f"{type(exc).__name__}: {exc}"}
     return out

@@ -100,3 +100,30 @@ def test_run_overlay_marks_visited_phases():
     assert "carry — 11.5 s" in html
     assert "not visited" in html
     assert "class pour" not in to_mermaid(g) and "class carry visited" in to_mermaid(g)
+
+
+EXTENDS = """\
+skill bring(cup: mug in hand)
+  interface: x1, x2, x3, trigger
+  phase carry initial
+    map x1 -> wheelchair.origin.x
+    map x2 -> wheelchair.origin.y
+    -> near when distance(cup.opening, wheelchair.mouth) < 15 cm
+  phase near extends carry
+    map x1 -> wheelchair.origin.x scale 0.3
+    map x3 -> wheelchair.origin.z scale 0.3
+    -> carry when distance(cup.opening, wheelchair.mouth) > 20 cm
+    -> done success when trigger
+"""
+
+
+def test_an_extending_phase_says_which_mapping_applies(tmp_path):
+    p = tmp_path / "bring.sct"
+    p.write_text(EXTENDS)
+    g, _ = graph(p)
+    near = next(n for n in g.nodes if n.name == "near")
+    assert "x1 moves wheelchair.origin along x (×0.3) (replaces `carry`'s)" in near.lines
+    assert "x2 moves wheelchair.origin along y (from `carry`)" in near.lines
+    assert "x3 moves wheelchair.origin along z (×0.3) (own)" in near.lines
+    carry = next(n for n in g.nodes if n.name == "carry")
+    assert all("(from" not in line and "replaces" not in line for line in carry.lines)
