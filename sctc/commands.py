@@ -343,7 +343,8 @@ def register(sub) -> None:
         "--user",
         default="spacemouse",
         help="spacemouse or semg (a simulated user: the generic one under shared control), "
-        "generic:spacemouse, generic:semg, replay:FILE, device:spacemouse or device:gamepad",
+        "generic:spacemouse, generic:semg, replay:FILE, device:spacemouse or device:gamepad; "
+        "a simulated user takes @novice, @regular (the default) or @expert",
     )
     c.add_argument("--control", choices=("shared", "manual"), default="shared")
     c.add_argument("--seed", type=int, default=0)
@@ -367,7 +368,8 @@ def register(sub) -> None:
     c.add_argument("--trials", type=int, default=3)
     c.add_argument("--profiles", default="spacemouse",
                    help="comma-separated: spacemouse,semg (generic:PROFILE: the generic user "
-                   "under manual control too)")  # fmt: skip
+                   "under manual control too; PROFILE@novice, @regular or @expert: the "
+                   "user's experience)")  # fmt: skip
     c.add_argument("--tasks", help="comma-separated (default: the paper's three)")
     c.add_argument("--controls", default="shared,manual")
     c.add_argument("--workers", type=int, default=2)

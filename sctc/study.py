@@ -68,12 +68,17 @@ def plan(
     if bad:
         raise ValueError(f"unknown control(s) {bad}: use {CONTROLS}")
     from sctc.users import PROFILES
+    from sctc.users.experience import EXPERIENCES
 
-    bad = [p for p in profiles if p.removeprefix("generic:") not in PROFILES]
+    def known(p: str) -> bool:
+        base, at, level = p.partition("@")
+        return base.removeprefix("generic:") in PROFILES and (not at or level in EXPERIENCES)
+
+    bad = [p for p in profiles if not known(p)]
     if bad:
         raise ValueError(
             f"unknown profile(s) {bad}: use {sorted(PROFILES)}, or generic:<profile> for the "
-            "generic user on every task"
+            f"generic user on every task, each with an optional @level ({', '.join(EXPERIENCES)})"
         )
     out = []
     for task in tasks:

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+from sctc.users.experience import EXPERIENCES, get_experience
 from sctc.users.profiles import PROFILES, get_profile
 
 USER_SPECS = (*sorted(PROFILES), *(f"generic:{p}" for p in sorted(PROFILES)), "replay:FILE",
               "device:spacemouse", "device:gamepad")  # fmt: skip
+LEVELS = tuple(EXPERIENCES)  # a simulated user's experience: `semg@novice`
 
 
 def make_user(spec: str, seed: int = 0):
@@ -17,16 +19,27 @@ def make_user(spec: str, seed: int = 0):
     * ``generic:spacemouse`` / ``generic:semg``: the generic user for every task;
     * ``replay:FILE``: replays a recorded input log (CSV or an episode's ``log.npz``);
     * ``device:spacemouse`` / ``device:gamepad``: a real device (needs the optional extra).
+
+    A simulated user takes an experience level after ``@`` (``semg@novice``,
+    ``generic:spacemouse@expert``; default ``regular``, see ``sctc.users.experience``).
     """
-    kind, sep, arg = spec.partition(":")
+    base, at, level = spec.partition("@") if not spec.startswith("replay:") else (spec, "", "")
+    kind, sep, arg = base.partition(":")
+    simulated = (kind in PROFILES and not sep) or (kind == "generic" and arg in PROFILES)
+    if at and (not simulated or level not in EXPERIENCES):
+        raise ValueError(
+            f"unknown user {spec!r}: an experience level ({', '.join(LEVELS)}) follows a "
+            "simulated user, as in semg@novice"
+        )
+    experience = get_experience(level or "regular")
     if kind in PROFILES and not sep:
         from sctc.users.simulated import SimulatedUser
 
-        return SimulatedUser(get_profile(kind), seed)
+        return SimulatedUser(get_profile(kind), seed, experience=experience)
     if kind == "generic" and arg in PROFILES:
         from sctc.users.simulated import SimulatedUser
 
-        return SimulatedUser(get_profile(arg), seed, generic=True)
+        return SimulatedUser(get_profile(arg), seed, generic=True, experience=experience)
     if kind == "replay" and arg:
         from sctc.users.replay import ReplayUser
 

@@ -17,12 +17,15 @@ its mapping. It never reads the runtime's internal target.
 
 While the hand trails its target along the wanted motion (it pushes against something) it
 waits; stalled for ``stall_s`` it backs off for ``back_s`` and re-aims. After ``patience_s``
-in one phase it gives up.
+in one phase it gives up. It sees each object as far off as its :class:`ViewError` says
+(one rigid offset per object and episode: a person's misjudgement, set by the user's
+experience, ``sctc.users.experience``).
 """
 
 from __future__ import annotations
 
 import math
+import zlib
 
 import numpy as np
 
@@ -48,11 +51,33 @@ def _pose(off) -> np.ndarray:
     return H
 
 
-class View:
-    """What the user sees this tick: frames by the skill's frame descriptions (JSON)."""
+class ViewError:
+    """How far off one user sees each object: a rigid offset about its origin, drawn once per
+    object and episode (standard deviations ``metres`` [m] and ``radians`` [rad])."""
 
-    def __init__(self, obs) -> None:
+    def __init__(self, metres: float = 0.0, radians: float = 0.0, seed: int = 0) -> None:
+        self.metres, self.radians, self.seed = metres, radians, int(seed)
+        self._off: dict[str, np.ndarray] = {}
+
+    def of(self, instance: str) -> np.ndarray | None:
+        if self.metres <= 0.0 and self.radians <= 0.0:
+            return None
+        H = self._off.get(instance)
+        if H is None:
+            rng = np.random.default_rng([self.seed, zlib.crc32(instance.encode())])
+            H = self._off[instance] = euler_pose(
+                tuple(rng.normal(0.0, self.metres, 3)), tuple(rng.normal(0.0, self.radians, 3))
+            )
+        return H
+
+
+class View:
+    """What the user sees this tick: frames by the skill's frame descriptions (JSON), each
+    object as far off as ``error`` says."""
+
+    def __init__(self, obs, error: ViewError | None = None) -> None:
         self.frames, self.roles = obs.frames, dict(getattr(obs, "roles", {}) or {})
+        self.error = error
         self._seen: dict[int, np.ndarray | None] = {}  # this tick's frames, by description
 
     def frame(self, F: dict | None) -> np.ndarray | None:
@@ -68,7 +93,10 @@ class View:
             return np.eye(4)
         inst = self.roles.get(role, role)
         f = self.frames.get(f"{inst}.origin")
-        return None if f is None else np.asarray(f, dtype=float)
+        if f is None:
+            return None
+        off = self.error.of(inst) if self.error is not None else None
+        return np.asarray(f, dtype=float) if off is None else np.asarray(f, float) @ off
 
     def _frame(self, F: dict) -> np.ndarray | None:
         k = F.get("kind")
@@ -176,7 +204,8 @@ class GoalIntent:
                  patience_s: float = 60.0, margin: float = 0.1,
                  probe_push: float = 0.6, reach_speed: float = 0.3,
                  inside: float = 0.02, still_m: float = 0.004,
-                 flow_s: float = 1.0, settle_s: float = 0.6) -> None:  # fmt: skip
+                 flow_s: float = 1.0, settle_s: float = 0.6,
+                 view: ViewError | None = None) -> None:  # fmt: skip
         self.reach_speed, self.inside, self.still_m = reach_speed, inside, still_m
         self.flow_s, self.settle_s = flow_s, settle_s
         # [m or rad] a trial that moves the quantity this far on by itself helps
@@ -184,6 +213,7 @@ class GoalIntent:
         self.aim, self.speed, self.max_lag, self.probe_push = aim, speed, max_lag, probe_push
         self.stall_s, self.back_s, self.probe_s = stall_s, back_s, probe_s
         self.patience_s, self.margin = patience_s, margin
+        self.view_error = view  # how far off it sees the objects (None: as they are)
         self.reset()
 
     def reset(self) -> None:
@@ -219,7 +249,7 @@ class GoalIntent:
             return Intent(p, Z, Z)
         if t < self._back_until:  # backing off after a stall
             return Intent(p, self._back_v, Z)
-        view = View(obs)
+        view = View(obs, self.view_error)
         alt = self._alternative(obs, view, t_phase)
         if alt is None:
             return Intent(p, Z, Z)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from sctc.users.experience import REGULAR, Experience
 from sctc.users.geometry import channels_for, ee_twist
 from sctc.users.intents import Intent, TaskIntent
 from sctc.users.interface import InputModel
@@ -87,8 +88,9 @@ class SimulatedUser:
     """
 
     def __init__(self, profile: Profile, seed: int = 0, n_channels: int = 3,
-                 generic: bool = False) -> None:  # fmt: skip
+                 generic: bool = False, experience: Experience = REGULAR) -> None:  # fmt: skip
         self.profile = profile
+        self.experience = experience
         self.generic = generic  # the generic user (sctc.users.goal) even for a known task
         self.n = n_channels
         self.seed = seed
@@ -100,7 +102,9 @@ class SimulatedUser:
         self.seed, self.task, self.control = int(seed), task, control
         rng = np.random.default_rng([self.seed, 0x5C7C])
         self.device = InputModel(self.profile, self.n, rng)
-        self.intent: TaskIntent = make_intent(task, getattr(self, "generic", False), control)
+        self.intent: TaskIntent = make_intent(
+            task, getattr(self, "generic", False), control, self.experience, self.seed
+        )
         p = self.profile
         self.trigger = _Trigger(p.trigger_delay_s, p.trigger_hold_s, p.trigger_miss, rng)
         self.manual = _Manual()
@@ -145,7 +149,8 @@ class SimulatedUser:
 
     def act(self, obs):
         """The command for observation ``obs`` (``sctc.episode.observation.Command``)."""
-        it = self.intent(obs, self.profile.gain_pos, self.profile.gain_rot)
+        k = self.experience.gain_scale
+        it = self.intent(obs, k * self.profile.gain_pos, k * self.profile.gain_rot)
         self.last_intent = it
         c, trig, switch = self._intended(obs, it)
         out, trig_out = self.device(float(obs.time), c, trig)

@@ -3,6 +3,7 @@ control (which has no skill phases to read) the task-specific users of the bundl
 
 from __future__ import annotations
 
+from sctc.users.experience import REGULAR, Experience
 from sctc.users.handles import OpenDoor, OpenDrawer
 from sctc.users.intents import TaskIntent
 from sctc.users.pour import PourWater
@@ -14,12 +15,21 @@ INTENTS: dict[str, type] = {
 }
 
 
-def make_intent(task: str, generic: bool = False, control: str = "shared") -> TaskIntent:
+def make_intent(
+    task: str,
+    generic: bool = False,
+    control: str = "shared",
+    experience: Experience = REGULAR,
+    seed: int = 0,
+) -> TaskIntent:
     """A fresh intent for ``task``: under shared control (or with ``generic``) the generic
-    user's (``sctc.users.goal``), which reads the skill's phases; under manual control,
-    which has no phases to read, the task's own (``INTENTS``)."""
+    user's (``sctc.users.goal``), which reads the skill's phases and sees the objects as far
+    off as its ``experience`` says (drawn from ``seed``); under manual control, which has no
+    phases to read, the task's own (``INTENTS``)."""
     if generic or control == "shared" or task not in INTENTS:
-        from sctc.users.goal import GoalIntent
+        from sctc.users.goal import GoalIntent, ViewError
 
-        return GoalIntent()
+        e = experience
+        view = ViewError(e.view_error_m, e.view_error_rad, seed)
+        return GoalIntent(stall_s=e.stall_s, patience_s=e.patience_s, view=view)
     return INTENTS[task]()
