@@ -210,6 +210,7 @@ class PhaseProblem:
         self.phase = phase
         self.d = ca.SX.sym("d", 6)
         H0 = Pose3.from_matrix(ca.DM(sample.ee.ravel(order="F")))
+        self._p0 = sample.ee[:3, 3].copy()
         self.H = Pose3(ca.mtimes(_exp_so3(self.d[3:6]), H0.R), H0.p + self.d[0:3])
         self.scope = Scope(self.H, ca.SX(ca.DM(sample.P)), compiled.layout)
         g, lo, hi = [], [], []
@@ -229,7 +230,9 @@ class PhaseProblem:
             hi.append(radius**2)
         self.g, self.lo, self.hi = g, lo, hi
 
-    def min_violation(self, extra: list[tuple[ca.SX, float, float]] = (), starts: int = 4) -> float:
+    def min_violation(
+        self, extra: list[tuple[ca.SX, float, float]] = (), starts: int = 4, keep: int = 1
+    ) -> float:
         """Smallest total violation [m or rad] of the rows (and ``extra`` rows) over poses."""
         rows = list(zip(self.g, self.lo, self.hi)) + list(extra)
         if not rows:
@@ -264,6 +267,7 @@ class PhaseProblem:
         )
         rng = np.random.default_rng(1)
         best = math.inf
+        self.solutions: list[np.ndarray] = []  # displacements that satisfy every row
         fv = ca.Function("f", [self.d], [ca.sqrt(f)])
         x0s = [np.zeros(6)] + [
             np.concatenate([rng.uniform(-0.4, 0.4, 3), rng.uniform(-1, 1, 3)])
@@ -275,10 +279,18 @@ class PhaseProblem:
                 x = np.array(sol["x"]).ravel()
             except RuntimeError:
                 continue
-            best = min(best, float(fv(x)))
-            if best <= TOL:
+            val = float(fv(x))
+            best = min(best, val)
+            if val <= TOL:
+                self.solutions.append(x)
+            if best <= TOL and len(self.solutions) >= keep:
                 break
         return best
+
+    def positions(self) -> list[np.ndarray]:
+        """World positions [m] of the poses :meth:`min_violation` found feasible."""
+        p0 = np.asarray(self._p0, dtype=float)
+        return [p0 + x[:3] for x in self.solutions]
 
     def atom_rows(self, term) -> list[tuple[ca.SX, float, float]]:
         rows = []
@@ -332,6 +344,8 @@ def check_geometry(
                 )
             )
             continue
+        if reach:
+            out += _beyond_joint_limits(p, problems[0], worlds[0])
         for t in p.transitions:
             terms = [term for term in dnf(t.guard)]
             pose_terms = [(term, problems[0].atom_rows(term)) for term in terms]
@@ -361,6 +375,76 @@ def check_geometry(
         if not phase_dead_axes(p):  # else the structural check already named the channel
             out += _dead_axes(p, compiled, worlds[0])
     return out
+
+
+@lru_cache(maxsize=1)
+def _arm_model():
+    """Pinocchio's EDAN (``models/edan``) with its arm's joint limits, or None."""
+    try:
+        import pinocchio as pin
+
+        from sctc.paths import models_dir
+
+        model = pin.buildModelFromMJCF(str(models_dir() / "edan" / "edan.xml"))
+        arm = [model.joints[model.getJointId(f"arm_j{i}")].idx_q for i in range(1, 8)]
+        return pin, model, model.createData(), model.getFrameId("ee.tcp"), np.array(arm)
+    except Exception:  # noqa: BLE001 - no model: the check is skipped
+        return None
+
+
+def joint_reachable(p_chair: np.ndarray, restarts: int = 8, tol: float = 0.01) -> bool:
+    """Can the tool frame reach ``p_chair`` [m] (wheelchair frame) within the arm's joint
+    limits, in any orientation? (Position-only inverse kinematics from several starts.)"""
+    got = _arm_model()
+    if got is None:
+        return True
+    pin, model, data, tcp, arm = got
+    lo, hi = model.lowerPositionLimit[arm], model.upperPositionLimit[arm]
+    rng = np.random.default_rng(0)
+    for k in range(restarts):
+        q = np.zeros(model.nq)
+        q[arm] = 0.5 * (lo + hi) if k == 0 else rng.uniform(lo, hi)
+        for _ in range(150):
+            pin.forwardKinematics(model, data, q)
+            pin.updateFramePlacement(model, data, tcp)
+            e = p_chair - data.oMf[tcp].translation
+            if float(np.linalg.norm(e)) < tol:
+                return True
+            pin.computeJointJacobians(model, data, q)
+            J = pin.getFrameJacobian(model, data, tcp, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+            Ja = J[:3, arm]
+            dq = Ja.T @ np.linalg.solve(Ja @ Ja.T + 1e-3 * np.eye(3), e)
+            q[arm] = np.clip(q[arm] + dq, lo, hi)
+    return False
+
+
+def _beyond_joint_limits(p: ir.Phase, problem: PhaseProblem, sample: Sample) -> list:
+    """A phase all of whose sampled poses lie where no arm posture within the joint limits
+    puts the hand (inside the reach sphere, but behind or beside the shoulder, say)."""
+    if problem.min_violation(starts=8, keep=4) > TOL or not problem.solutions:
+        return []
+    W = sample.wheelchair
+    Winv = np.linalg.inv(W)
+    for pw in problem.positions():
+        if joint_reachable((Winv @ np.append(pw, 1.0))[:3]):
+            return []
+    return [
+        warning(
+            "beyond-joint-limits",
+            f"the hand cannot reach the poses phase `{p.name}` allows: no arm posture within "
+            "the joint limits puts it there (at run time the arm stops at a joint limit)",
+            _culprit_span(p),
+            "move the target region nearer the front of the arm, or let the chair follow",
+        )
+    ]
+
+
+def _culprit_span(p: ir.Phase) -> ir.Span | None:
+    """The first hard constraint of ``p`` (where its target region is written)."""
+    for c in p.constraints:
+        if c.softness.hard and getattr(c, "span", None) is not None:
+            return c.span
+    return p.span
 
 
 def _channel_span(p: ir.Phase, channel: str) -> ir.Span | None:
@@ -444,7 +528,12 @@ def _dead_axes(p: ir.Phase, compiled, sample: Sample) -> list[Diagnostic]:
         for i, r in enumerate(ph.rows)
         if r.hard and 1e-12 <= r.hi - r.lo <= HELD_RANGE and max(abs(r.lo), abs(r.hi)) < 1e19
     ]
-    free = _null_space(J[held] if held and J.size else None)
+    rows = J[held] if held and J.size else np.zeros((0, 6))
+    # a small sphere the target stays inside holds every translation (its one row, radial,
+    # holds only the direction it points in at this pose)
+    if any(r.hard and r.label.endswith("sphere") and r.hi <= HELD_RANGE for r in ph.rows):
+        rows = np.vstack([rows, np.eye(6)[:3]])
+    free = _null_space(rows if rows.shape[0] else None)
     out += _undriven_translations(p, sample, free, channels_dirs)
     return out
 
