@@ -28,6 +28,7 @@ container:
 bottle:
   is: container
   doc: A container with a narrow opening, grasped around its body and tilted to pour.
+  hold: power  # the hand closes round its body
   model: {builder: bottle}  # where a world builds one (the kitchen's thermos is its own)
   properties: {height: 25 cm, radius: 4 cm, inner_radius: 3.4 cm, mass: 0.8 kg}
   frames:

@@ -286,8 +286,12 @@ class Episode:
             placements = apply_offsets(placements, self.offsets)
         scene = scene_source(wfile)
         plan = start_plan(task, wfile)
+        # how the hand holds an object in hand at the start: its class's `hold:` preset
+        holding = POWER_GRASP
         if plan.kind == "in_hand":
-            sim, stack = start_in_hand(scene, placements, plan.instance)
+            cls = wfile.instance(plan.instance).cls
+            holding = dataclasses.replace(POWER_GRASP, configuration=db.hold(cls))
+            sim, stack = start_in_hand(scene, placements, plan.instance, hand=holding)
         elif plan.kind == "before":
             sim, stack = start_before(scene, placements, plan.instance, plan.back)
         else:
@@ -359,7 +363,7 @@ class Episode:
         self.terminal: str | None = None
         # the hand as the start left it: holding the object of an in-hand start
         self._hand_kept = (
-            dataclasses.replace(POWER_GRASP, grasp=plan.held[0]) if plan.held else HandCommand()
+            dataclasses.replace(holding, grasp=plan.held[0]) if plan.held else HandCommand()
         )
         self._kept_cache: dict = {}
         self._t0_sim = sim.time

@@ -27,7 +27,9 @@ from sctc.paths import models_dir
 # names a property may not take: they already mean something after `role.`
 RESERVED = frozenset({"x", "y", "z", "roll", "pitch", "yaw", "alpha", "beta", "gamma",
                       "position", "orientation"})  # fmt: skip
-CLASS_KEYS = ("is", "doc", "frames", "properties", "model")
+CLASS_KEYS = ("is", "doc", "frames", "properties", "model", "hold")
+# the hand presets that hold an object (`hold:` of a class: how the hand takes it)
+HOLDING_PRESETS = ("power", "pinch", "hook", "hold")
 _QUANTITY = re.compile(r"^\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*([A-Za-z*/]*)\s*$")
 
 
@@ -90,6 +92,7 @@ class ClassInfo:
     properties: tuple[Property, ...] = ()
     span: Span | None = None  # where the class is defined
     model: ModelSpec | None = None
+    hold: str | None = None  # the hand preset that holds it (None: the parent's, or power)
 
 
 @dataclass(frozen=True)
@@ -169,7 +172,14 @@ class ObjectDB:
                 own = {p.name: p for p in c.properties}
                 own.update({p.name: p for p in props})
                 c = ClassInfo(
-                    c.name, c.parent, c.doc, c.frames, tuple(own.values()), c.span, c.model
+                    c.name,
+                    c.parent,
+                    c.doc,
+                    c.frames,
+                    tuple(own.values()),
+                    c.span,
+                    c.model,
+                    c.hold,
                 )
             out.append(c)
         return ObjectDB(tuple(out))
@@ -181,6 +191,15 @@ class ObjectDB:
         doc = base.doc if base is not None else ""
         cls = ClassInfo(name, parent, doc, (), props, None)
         return ObjectDB(self.classes + (cls,))
+
+    def hold(self, name: str) -> str:
+        """The hand preset that holds an object of class ``name`` (its own ``hold:``, the
+        nearest ancestor's, else ``power``)."""
+        for c in self.ancestry(name):
+            info = self._get(c)
+            if info is not None and info.hold is not None:
+                return info.hold
+        return "power"
 
     def properties(self, name: str) -> dict[str, Property]:
         """All properties of a class [SI], inherited ones overridden by the subclass's."""
@@ -387,6 +406,20 @@ def parse_classes(root: LV | None, path: str, diags: list[Diagnostic]) -> list[C
         doc = body.get("doc")
         mv = body.get("model")
         model = _model(name, mv, path, diags) if mv is not None and mv.value is not None else None
+        hv = body.get("hold")
+        hold = None
+        if hv is not None and hv.value is not None:
+            if str(hv.value) in HOLDING_PRESETS:
+                hold = str(hv.value)
+            else:
+                diags.append(
+                    error(
+                        "class-format",
+                        f"{name}.hold: `{hv.value}` is not a holding preset",
+                        hv.span,
+                        f"use one of {', '.join(HOLDING_PRESETS)}",
+                    )
+                )
         classes.append(
             ClassInfo(
                 name,
@@ -396,6 +429,7 @@ def parse_classes(root: LV | None, path: str, diags: list[Diagnostic]) -> list[C
                 props,
                 ks,
                 model,
+                hold,
             )
         )
     return classes
