@@ -9,8 +9,10 @@
 -->
 <mujoco model="edan">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" integrator="implicitfast" cone="elliptic" impratio="10"
-          noslip_iterations="5"/>
+  <!-- no noslip pass: it cost 14-26 % of each step and broke the solver's warm start (5
+       Newton iterations a step instead of 1.5); the dry-friction joints are made near-rigid
+       instead (solimpfriction), which holds the chair as the pass did -->
+  <option timestep="0.001" integrator="implicitfast" cone="elliptic" impratio="10"/>
 
   <default>
     <default class="edan">
@@ -43,13 +45,16 @@
       <inertial pos="0 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>
       <!-- frictionloss: the wheels' grip and the drive's brake; the chair stands still under
            the arm's push (up to 250 N, 60 N*m) unless the drive moves it -->
-      <joint name="base_x" type="slide" axis="1 0 0" frictionloss="250"/>
+      <joint name="base_x" type="slide" axis="1 0 0" frictionloss="250"
+             solimpfriction="0.9999 0.9999 0.001 0.5 2"/>
       <body name="base_y">
         <inertial pos="0 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>
-        <joint name="base_y" type="slide" axis="0 1 0" frictionloss="250"/>
+        <joint name="base_y" type="slide" axis="0 1 0" frictionloss="250"
+               solimpfriction="0.9999 0.9999 0.001 0.5 2"/>
         <body name="wheelchair">
           <inertial pos="-0.05 0 0.35" mass="148" diaginertia="9.5 16.5 19.5"/>
-          <joint name="base_yaw" type="hinge" axis="0 0 1" frictionloss="60"/>
+          <joint name="base_yaw" type="hinge" axis="0 0 1" frictionloss="60"
+                 solimpfriction="0.9999 0.9999 0.001 0.5 2"/>
           <site name="wheelchair.origin" size="0.02"/>
           <geom name="chassis" type="box" pos="0 0 0.26" size="0.55 0.325 0.14" rgba="0.2 0.2 0.22 1"/>
           <geom name="seat" type="box" pos="-0.05 0 0.47" size="0.24 0.24 0.05" rgba="0.1 0.1 0.45 1"/>

@@ -54,7 +54,7 @@
     <body name="door" pos="0.97 -0.38 0">
       <inertial pos="0 0.375 1.0" mass="15" diaginertia="5.0 4.2 0.8"/>
       <joint name="door_hinge" type="hinge" axis="0 0 -1" range="0 1.75" stiffness="6"
-             springref="-0.3" damping="4" frictionloss="0.5"/>
+             springref="-0.3" damping="4" frictionloss="0.5" solimpfriction="0.9999 0.9999 0.001 0.5 2"/>
       <site name="door.origin" size="0.01"/>
       <site name="door.hinge" size="0.01"/>  <!-- on the hinge axis at floor level -->
       <geom class="leaf" name="door_leaf" pos="0 0.375 1.0" size="0.02 0.372 0.995"/>

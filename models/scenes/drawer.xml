@@ -42,7 +42,8 @@
       <body name="drawer_box" pos="0 0 0.63">
         <inertial pos="-0.2 0 0" mass="3.0" diaginertia="0.06 0.05 0.1"/>
         <joint name="drawer_slide" type="slide" axis="1 0 0" range="0 0.35"
-               frictionloss="4" damping="8" armature="0.5"/>
+               frictionloss="4" damping="8" armature="0.5"
+               solimpfriction="0.9999 0.9999 0.001 0.5 2"/>
         <geom class="drawer_part" name="drawer_front" pos="0.0 0 0" size="0.012 0.228 0.145"/>
         <geom class="drawer_part" pos="-0.21 0 -0.125" size="0.2 0.21 0.006"/>
         <geom class="drawer_part" pos="-0.21 0.21 -0.05" size="0.2 0.006 0.07"/>

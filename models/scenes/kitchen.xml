@@ -17,8 +17,8 @@
 
   <!-- the resting liquid sleeps until something touches the thermos.
        A stiffer elliptic friction cone (impratio 100) and torsional friction 0.05 on the
-       thermos keep the contact grasp from creeping; the noslip pass (EDAN's 5 iterations)
-       holds the chair's dry friction under a push (models/edan/README.md, "Kitchen"). -->
+       thermos keep the contact grasp from creeping; EDAN's near-rigid dry friction
+       (solimpfriction) holds the chair under a push (models/edan/README.md, "Kitchen"). -->
   <option impratio="100">
     <flag sleep="enable"/>
   </option>

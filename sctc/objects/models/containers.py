@@ -34,6 +34,9 @@ LIQUID_RGBA = (0.45, 0.3, 0.15, 1.0)
 # the robot touches only; loose objects and furniture
 WALL_BITS = (4, 5)
 HANDLE_BITS = (4, 7)  # a wall the robot may also touch (a mug's handle)
+# the solimp of a dry-friction joint (a hinge, a slide): near-rigid, as EDAN's base joints;
+# the model has no noslip pass to hold a soft one
+DRY_FRICTION = [0.9999, 0.9999, 0.001, 0.5, 2.0]
 SHELL_BITS = (0, 2)
 SOLID_BITS = (1, 3)
 

@@ -15,6 +15,7 @@ from sctc.objects.models import Builder, Param, register
 from sctc.objects.models.containers import (
     BOX,
     CAPSULE,
+    DRY_FRICTION,
     SHELL_BITS,
     SOLID_BITS,
     add_geom,
@@ -43,6 +44,7 @@ def _hinge(
         springref=p["springref"],
         damping=p["damping"],
         frictionloss=p["frictionloss"],
+        solimp_friction=DRY_FRICTION,
     )
 
 

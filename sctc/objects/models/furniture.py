@@ -13,7 +13,14 @@ from collections.abc import Mapping
 import mujoco
 
 from sctc.objects.models import Builder, Param, register
-from sctc.objects.models.containers import BOX, CAPSULE, SHELL_BITS, SOLID_BITS, add_geom
+from sctc.objects.models.containers import (
+    BOX,
+    CAPSULE,
+    DRY_FRICTION,
+    SHELL_BITS,
+    SOLID_BITS,
+    add_geom,
+)
 
 WOOD = (0.55, 0.4, 0.25, 1.0)
 CARCASS = (0.85, 0.82, 0.75, 1.0)
@@ -104,6 +111,7 @@ def build_cabinet(
         limited=mujoco.mjtLimited.mjLIMITED_TRUE,
         damping=p["damping"],
         frictionloss=p["frictionloss"],
+        solimp_friction=DRY_FRICTION,
         armature=p["armature"],
     )
     dk = dict(rgba=DRAWER, bits=SHELL_BITS)
