@@ -25,7 +25,8 @@ def test_plan_pairs_seeds_across_conditions():
 def _rec(task, control, ok, t, sw=0, reason=None):
     return {"task": task, "control": control, "profile": "spacemouse", "seed": 0,
             "success": ok, "time_s": t, "mode_switches": sw, "safety_trips": 0,
-            "reason": reason or ("success" if ok else "timeout")}  # fmt: skip
+            "reason": reason or ("success" if ok else "timeout"), "timeout_s": 90.0,
+            "final_phase": "approach"}  # fmt: skip
 
 
 def test_aggregate_and_table_shape():
@@ -34,6 +35,11 @@ def test_aggregate_and_table_shape():
     res = study.aggregate(recs)
     s = res["tasks"]["pour_water"]["shared"]
     assert s["success_rate"] == 0.5 and s["time_s_mean"] == 30.0
+    assert s["success_ci95"] == [0.095, 0.905]  # Wilson, 1 of 2
+    assert s["time_s_median_all"] == 60.0  # the failure counted at its 90 s timeout
+    assert s["failures_by_phase"] == {"timeout in approach": 1}
+    c = res["comparisons"]["pour_water"]["spacemouse"]
+    assert c["time_ratio_all"][0] == pytest.approx(80.0 / 60.0, abs=1e-3)
     assert res["tasks"]["pour_water"]["manual"]["mode_switches_mean"] == 7
     table = study.format_table(res)
     assert "37 s users / 30 s expert" in table and "6.7 switches" in table

@@ -1,0 +1,43 @@
+"""Progress of a study on stderr: a bar on a terminal, one line per trial elsewhere."""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+
+
+class ProgressBar:
+    """``progress(done, total, record)`` callback; ``stream`` defaults to stderr."""
+
+    def __init__(self, stream=None, width: int = 30) -> None:
+        self.stream = stream or sys.stderr
+        self.width = width
+        self.t0 = time.perf_counter()
+        self.ok = 0
+        self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
+
+    def __call__(self, done: int, total: int, rec: dict) -> None:
+        self.ok += bool(rec.get("success"))
+        el = time.perf_counter() - self.t0
+        eta = el / done * (total - done) if done else math.nan
+        t = rec.get("time_s")
+        ts = "-" if t is None or (isinstance(t, float) and math.isnan(t)) else f"{t:.1f} s"
+        what = (f"{rec['task']} {rec['control']} {rec['profile']} seed {rec['seed']}: "
+                f"{rec['reason']} {ts}")  # fmt: skip
+        if self.tty:
+            n = int(self.width * done / max(1, total))
+            bar = "#" * n + "." * (self.width - n)
+            print(f"\r[{bar}] {done}/{total} ({self.ok} ok) ETA {eta / 60:4.1f} min  {what:60.60s}",
+                  end="\n" if done == total else "", file=self.stream, flush=True)  # fmt: skip
+        else:
+            print(f"[{done}/{total}] {what} (ETA {eta / 60:.1f} min)", file=self.stream,
+                  flush=True)  # fmt: skip
+
+
+def print_progress(done: int, total: int, rec: dict) -> None:
+    """One line per finished trial to stderr."""
+    t = rec.get("time_s")
+    ts = "-" if t is None or (isinstance(t, float) and math.isnan(t)) else f"{t:.1f} s"
+    print(f"[{done}/{total}] {rec['task']} {rec['control']} {rec['profile']} seed {rec['seed']}: "
+          f"{rec['reason']} {ts}", file=sys.stderr, flush=True)  # fmt: skip

@@ -1,0 +1,74 @@
+"""Run a study: plan its trials, take a shard, skip those a results file already holds,
+run the rest on a backend, stream each record as it finishes, then aggregate."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from sctc.study.backends import get_backend
+from sctc.study.results import ResultsFile, pending
+from sctc.study.summary import aggregate
+from sctc.study.table import PAPER
+from sctc.study.trials import CONTROLS, DEFAULT_TASKS, key_of, plan, shard
+
+ProgressFn = Callable[[int, int, dict], None]
+
+
+def run_study(
+    tasks: Sequence[str] = DEFAULT_TASKS,
+    trials: int = 3,
+    profiles: Sequence[str] = ("spacemouse",),
+    workers: int = 2,
+    seed: int = 0,
+    controls: Sequence[str] = CONTROLS,
+    progress: ProgressFn | None = None,
+    max_time_s: float | None = None,
+    out_dir: str | Path | None = None,
+    pose_error: tuple[float, float] = (0.0, 0.0),
+    vary: bool = False,
+    *,
+    backend: str = "local",
+    address: str | None = None,
+    results: str | Path | None = None,
+    shard_of: tuple[int, int] | None = None,
+) -> dict:
+    """Run the study; returns :func:`~sctc.study.summary.aggregate`'s dict plus
+    ``"trials"`` (every record, in plan order), ``"config"`` and ``"paper"``.
+
+    ``progress(done, total, record)`` after each trial; ``workers``: local processes or Ray
+    CPUs (``1``: in this process); ``max_time_s`` [s] caps each episode (default: the task's
+    timeout); ``out_dir``: keep each episode's files; ``pose_error``: perception error on
+    every object, (position [m], angle [rad]); ``vary``: each trial moves the task's objects
+    within its ranges, drawn from its seed. ``backend``: ``"local"`` or ``"ray"``
+    (``address``: a Ray cluster's); ``results``: a JSON Lines file each record is appended to
+    as it finishes, and from which a rerun takes the trials already done; ``shard_of``:
+    ``(K, N)``, only the K-th of N interleaved shards."""
+    todo = plan(tasks, trials, profiles, controls, seed, max_time_s, out_dir, pose_error, vary)
+    if shard_of is not None:
+        todo = shard(todo, *shard_of)
+    stream = ResultsFile(results) if results is not None else None
+    done = stream.done() if stream is not None else {}
+    keys = {t.key for t in todo}
+    records = [r for k, r in done.items() if k in keys]
+    left = pending(todo, done)
+
+    def on_done(rec: dict) -> None:
+        records.append(rec)
+        if stream is not None:
+            stream.append(rec)
+        if progress is not None:
+            progress(len(records), len(todo), rec)
+
+    get_backend(backend)(left, workers, on_done, address=address)
+    order = {t.key: i for i, t in enumerate(todo)}
+    records.sort(key=lambda r: order.get(key_of(r), len(order)))
+    out = aggregate(records)
+    out["trials"] = records
+    out["config"] = {"tasks": list(tasks), "trials": trials, "profiles": list(profiles),
+                     "controls": list(controls), "seed": seed, "workers": workers,
+                     "max_time_s": max_time_s, "vary": vary, "backend": backend,
+                     "shard": list(shard_of) if shard_of else None,
+                     "resumed": len(records) - len(left)}  # fmt: skip
+    out["paper"] = PAPER
+    return out
