@@ -8,7 +8,7 @@ bind: {door: door, doorway: doorway}
 # what a camera sees: the handle and the frame's hinge at the arm's height (a 5 deg error
 # about a floor-level site would move the perceived handle by 10 cm)
 tracked: {door: handle, doorway: hinge}
-timeout: 150 s
+timeout: 240 s
 safety_force: 60 N  # manual control's threshold; shared control uses the skill's
 outcomes:
   - joint: {role: door, joint: hinge, at_least: 1 rad, ever: true}

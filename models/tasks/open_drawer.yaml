@@ -5,7 +5,7 @@ world: drawer
 bind: {drawer: drawer}
 start: {before: drawer, back: 15 cm}
 tracked: {drawer: handle}  # the frame perception sees
-timeout: 90 s
+timeout: 120 s
 safety_force: 60 N  # manual control's threshold; shared control uses the skill's
 outcomes:
   - joint: {role: drawer, joint: slide, at_least: 20 cm}

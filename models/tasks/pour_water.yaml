@@ -4,7 +4,7 @@ skill: pour_water.sct
 world: kitchen
 bind: {grasped: thermos, target: mug}
 start: {in_hand: grasped}
-timeout: 90 s
+timeout: 180 s  # the paper's manual users took 95 s on average: a cap no condition meets early
 safety_force: 25 N  # manual control's threshold; shared control uses the skill's
 outcomes:
   - liquid: {from: grasped, into: target, at_least: 0.8}

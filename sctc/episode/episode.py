@@ -24,14 +24,16 @@ from sctc.analyze import units as U
 from sctc.codegen import compile_skill
 from sctc.codegen.compile import CompiledSkill
 from sctc.control.parking import Parking
+from sctc.control.stack import _HAND_IDX
 from sctc.control.whole_body import BaseCommand
 from sctc.diagnostics import has_errors, read_sources, render_text, sort_key
-from sctc.episode.manual import MODES, ManualConfig, ManualControl
+from sctc.episode.grasp_sense import GraspSense
+from sctc.episode.manual import MODES, ManualConfig, ManualControl, from_skill
 from sctc.episode.mapping import phase_mapping
 from sctc.episode.observation import Command, Observation, User
 from sctc.episode.outcomes import seen_outcomes
 from sctc.episode.params import controller_params
-from sctc.episode.perception import Perception, pose_errors, pose_matrix
+from sctc.episode.perception import InHand, Perception, pose_errors, pose_matrix
 from sctc.episode.record import Recorder
 from sctc.episode.start import POWER_GRASP, start_at_home, start_before, start_in_hand
 from sctc.episode.tasks import TaskSpec, default_tasks
@@ -250,6 +252,7 @@ class Episode:
         hook: Callable[[float, Simulation], None] | None = None,
         vary_seed: int | None = None,
         native: bool = True,
+        in_hand_rate_hz: float = 10.0,
     ) -> None:
         task = resolve_task(task)
         if control not in CONTROLS:
@@ -279,6 +282,7 @@ class Episode:
             if db.has(c) and (m := db.properties(c).get("mass")) is not None and m.dim == U.MASS
         }
         self._held_mass = 0.0
+        self._held_seen: dict[str, bool] = {}  # role -> held, as the user sees the hand
         placements = _placements(wfile)
         self.offsets: tuple[Offset, ...] = ()
         if vary_seed is not None:  # the task's placement ranges, drawn from the seed
@@ -312,6 +316,9 @@ class Episode:
         )
         self.percept = Perception(db, dict(task.binding), classes, dict(task.tracked), errs)
         self.held = plan.held
+        # what the robot senses of its grasp: the hand's joints, and an in-hand estimate
+        self.in_hand = InHand(self.roles, pose_error[0], pose_error[1], seed, in_hand_rate_hz)
+        self.grasp_sense = GraspSense(held=plan.held[0] if plan.held else None)
         self.inst_of = dict(task.binding)
         self.timeout = float(max_time_s if max_time_s is not None else task.timeout_s)
         self.dt = dt = sim.dt
@@ -341,7 +348,7 @@ class Episode:
             self._drives = tuple(p.drive_timeout for p in skill.phases)
         else:
             self._drives = ()
-            cfg = manual or ManualConfig(safety_force=task.safety_force)
+            cfg = manual or from_skill(skill, task.safety_force)
             self.manual_ctl = ManualControl(H_start, cfg, closed=bool(self.held))
             self.phase_names = tuple(f"manual:{m}" for m in MODES)
         self.rec = Recorder(self.phase_names)
@@ -391,6 +398,7 @@ class Episode:
         self._parking: Parking | None = None  # the chair parks itself (`auto drive`)
         self._base = BaseOverride()
         self._H_chair_prev = sim.state().H_chair
+        self._H_chair_last = self._H_chair_prev  # manual control: the chair the target rode
 
     # ------------------------------------------------------------------ helpers
     def _grasps_now(self, fr: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -418,8 +426,16 @@ class Episode:
                            self.liquid, H_obs, mapping,
                            bool(self.out is not None and self.out.tripped), self.task.name,
                            self.control, exits, self.inst_of,
-                           seen_outcomes(self.crit, self.sim, self.liquid,
-                                         self.frames))  # fmt: skip
+                           seen_outcomes(self.crit, self.sim, self.liquid, self.frames),
+                           self._held_seen, self._hand_closed(),
+                           self.skill if self.control == "manual" else None)  # fmt: skip
+
+    def _hand_closed(self) -> bool:
+        """Whether the fingers are closed, as the user sees the hand."""
+        if self.manual_ctl is not None:
+            return self.manual_ctl.closed
+        p = self.params
+        return bool(p is not None and p.hand.configuration not in ("open", "ready", "keep"))
 
     # ------------------------------------------------------------------ the cycle
     def step(self) -> bool:
@@ -595,6 +611,7 @@ class Episode:
         crit, task = self.crit, self.task
         if k % self._perc_every == 0:
             self.frames = sim.frames()
+            self._held_seen = {r: is_held(sim.model, sim.data, self.inst_of[r]) for r in self.roles}
             if crit is not None and task.liquid:
                 self.liquid = crit.measure(sim)  # type: ignore[attr-defined]
         state = sim.state()
@@ -604,6 +621,10 @@ class Episode:
             else:
                 self.phase = f"manual:{self.manual_ctl.mode}"
             self.cmd = self.user.act(self.observation(state))
+            if getattr(self.user, "gave_up", False):
+                rec.event(t, "gave_up", self.phase, "the user stopped trying")
+                self.stop("gave_up")
+                return
             self._ch, self._trigger, bad = _checked(self.cmd)
             if bad != self._rejected:
                 if bad:  # a non-finite channel or trigger: hold, never a press or a lurch
@@ -613,7 +634,7 @@ class Episode:
         ch, trigger = self._ch, self._trigger
         if self._parking is not None or (self._drives and self._drives[self.rt.phase_index]):
             self._park(state, t)
-        if self.drive is not None or self.hold:
+        if (self.drive is not None and self.control == "shared") or self.hold:
             ch, trigger = (0.0,) * len(ch), False
         self.channels = ch
         self.effort += math.sqrt(sum(c * c for c in ch)) * self.dt
@@ -626,13 +647,12 @@ class Episode:
             rt = self.rt
             if not self.hold:
                 if k % self._perc_every == 0:
-                    grasped = {r: is_held(sim.model, sim.data, self.inst_of[r]) for r in self.roles}
                     self.objects_seen = self.percept.objects(self.frames, skip=self.held)
                     self._measured = MeasuredState(
                         wrench=self.wrench,
                         objects=self.objects_seen,
-                        grasped=grasped,
-                        grasps=self._grasps_now(self.frames),
+                        grasped=self._sensed_grasp(state),
+                        grasps=self.in_hand.estimate(t, self._grasps_now(self.frames)),
                         wheelchair=state.H_chair,
                     )
                 else:
@@ -655,11 +675,16 @@ class Episode:
         else:
             mc = self.manual_ctl
             mode0 = mc.switches
+            dH = state.H_chair @ np.linalg.inv(self._H_chair_last)
+            self._H_chair_last = state.H_chair
+            mc.ride(dH)  # the arm's target rides with the chair
             self.H_tar = mc.step(ch, bool(cmd.switch_mode) and not self.hold, t,
                                  state.H_chair, self.dt)  # fmt: skip
             if mc.switches != mode0:
                 rec.event(t, "mode_switch", f"manual:{mc.mode}", "")
             params = mc.params()
+            driving = mc.mode == "wheelchair" or self._base.active
+            self.drive = mc.base if driving else None
             self.phase_index = mc.mode_index
             self.phase = f"manual:{mc.mode}"
         self._control(params, state, ch, trigger, cmd)
@@ -792,13 +817,24 @@ class Episode:
                 }  # fmt: skip
             )
 
+    def _sensed_grasp(self, state) -> dict[str, bool]:
+        """Role -> held, as the hand senses it (``sctc.episode.grasp_sense``)."""
+        gs, p = self.grasp_sense, self.params
+        if p is not None:
+            h = p.hand
+            closing = h.configuration not in ("open", "ready", "keep")
+            gs.update(self.time, state.q[_HAND_IDX], state.v[_HAND_IDX],
+                      self.stack._hand_now, h.grasp, closing)  # fmt: skip
+        return gs.grasped(self.roles)
+
     def _hold_weight(self) -> None:
         """The safety force is the external force net of the held objects' known weight."""
         sim = self.sim
+        held = self.grasp_sense.grasped(self.roles) if self.control == "shared" else None
         m = sum(
             mass
             for r, mass in self._masses.items()
-            if is_held(sim.model, sim.data, self.inst_of[r])
+            if (held[r] if held is not None else is_held(sim.model, sim.data, self.inst_of[r]))
         )
         if m != self._held_mass:
             self._held_mass = m
@@ -864,11 +900,12 @@ class Episode:
             wall_time_s=round(wall, 3),
             realtime_factor=round(elapsed / max(wall, 1e-9), 2),
             pose_error=list(self.pose_error),
+            timeout_s=round(self.timeout, 3),
+            final_phase=self.phase,
         )
         if self.offsets:
             metrics["placement_offsets"] = [o.as_dict() for o in self.offsets]
         if self.control == "shared":
-            metrics["final_phase"] = self.rt.phase
             metrics["phases_visited"] = list(dict.fromkeys(
                 e["phase"] for e in rec.events if e["kind"] == "phase_entered"))  # fmt: skip
         if task.liquid:

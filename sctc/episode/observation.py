@@ -36,6 +36,11 @@ class Observation(NamedTuple):
     # "liquid", "value", "goal", "done", ...} (joint: "type", "axis", "anchor"; offset:
     # "direction"), values in [m], [rad] or a fraction
     outcomes: tuple[dict, ...] = ()
+    # what the user sees of the hand: role -> it holds that object; its fingers are closed
+    held: dict[str, bool] = {}  # noqa: RUF012
+    hand_closed: bool = False
+    # manual control: the skill whose goal the user pursues (its plan, sctc.users.plan)
+    skill: object | None = None
 
 
 class Command(NamedTuple):

@@ -101,3 +101,30 @@ class Perception:
             H = Hs @ self._inv[role]
             out[role] = H
         return out
+
+
+class InHand:
+    """The held objects' in-hand poses (end-effector -> object, 4x4) as the robot estimates
+    them: sampled at ``rate_hz`` [Hz] (an in-hand tracker, slower than the control cycle) and
+    off by a constant error of its own per role (``position_m`` [m], ``angle_rad`` [rad],
+    drawn from ``seed`` independently of the scene's pose errors), applied in the object's
+    frame. A slipping object is seen where it was at the last sample."""
+
+    def __init__(self, roles: tuple[str, ...], position_m: float = 0.0,
+                 angle_rad: float = 0.0, seed: int = 0, rate_hz: float = 10.0) -> None:  # fmt: skip
+        self.rate_hz = float(rate_hz)
+        self.errors = (
+            pose_errors(roles, position_m, angle_rad, seed + 104729)
+            if position_m or angle_rad
+            else {}
+        )
+        self._t = -math.inf
+        self._last: dict[str, np.ndarray] = {}
+
+    def estimate(self, t: float, true: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """The estimate at time ``t`` [s] given the true in-hand poses ``true``."""
+        if t - self._t >= 1.0 / self.rate_hz - 1e-9 or set(true) != set(self._last):
+            self._t = t
+            self._last = {r: (G @ self.errors[r] if r in self.errors else np.array(G))
+                          for r, G in true.items()}  # fmt: skip
+        return self._last

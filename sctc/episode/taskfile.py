@@ -315,7 +315,7 @@ def parse_task(
     tm = root.get("timeout")
     timeout = ctx.quantity(tm, U.TIME, "timeout") if tm is not None else 120.0
     sf = root.get("safety_force")
-    safety = ctx.quantity(sf, U.FORCE, "safety_force") if sf is not None else 40.0
+    safety = ctx.quantity(sf, U.FORCE, "safety_force") if sf is not None else None
     items: list[Outcome] = []
     ov = root.get("outcomes")
     if ov is None or not ov.is_list or not ov.value:
@@ -346,7 +346,7 @@ def parse_task(
             start_back=back,
             start_role=start_role,
             start_explicit=st is not None,
-            safety_force=float(safety or 40.0),
+            safety_force=float(safety) if safety is not None else None,
             liquid=crit.liquid is not None,
             vary=vary,
         ),

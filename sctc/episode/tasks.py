@@ -59,7 +59,7 @@ class TaskSpec:
     tracked: tuple[tuple[str, str], ...] = ()
     arm_q: tuple[float, ...] | None = None
     start_back: float = 0.15  # [m]
-    safety_force: float = 40.0
+    safety_force: float | None = None  # [N] manual control's; None: the skill's
     liquid: bool = False
     vary: tuple[VaryGroup, ...] = ()  # placement ranges for varied trials (sctc.episode.vary)
     start_role: str | None = None  # the role a "before" start turns to (None: the first)

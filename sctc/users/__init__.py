@@ -5,10 +5,9 @@ from sctc.users.intents import Intent
 from sctc.users.profiles import PROFILES, SEMG, SPACEMOUSE, Profile, get_profile
 from sctc.users.replay import Recording, RecordingUser, ReplayUser, load_recording, save_recording
 from sctc.users.simulated import MODES, SimulatedUser
-from sctc.users.tasks import INTENTS, make_intent
+from sctc.users.tasks import make_intent
 
 __all__ = [
-    "INTENTS",
     "MODES",
     "PROFILES",
     "SEMG",

@@ -230,6 +230,7 @@ class GoalIntent:
         self._flow_level, self._flow_t = 0.0, -math.inf  # liquid last seen rising, when
         self._exhausted = False  # no channel helps: the phase's goal is as far as it goes
         self._waiting = False  # the last motion waited for the hand
+        self.gave_up = False  # ``patience_s`` in one phase passed: the user stops trying
 
     def on_grip(self, action: str) -> None:  # manual control: the generic user has no grips
         pass
@@ -246,6 +247,7 @@ class GoalIntent:
         H = hand(obs)
         p = H[:3, 3]
         if t_phase > self.patience_s:  # given up
+            self.gave_up = True
             return Intent(p, Z, Z)
         if t < self._back_until:  # backing off after a stall
             return Intent(p, self._back_v, Z)

@@ -27,6 +27,8 @@ class Intent(NamedTuple):
     grip: str | None = None  # manual control: "close" / "open" the hand, else None
     pos_err: float = 0.0  # [m] how far the watched point is from where it should be
     rot_err: float = 0.0  # [rad] how far the orientation is from what it should be
+    drive: tuple[float, float] | None = None  # manual control: the chair's (forward [m/s],
+    # yaw rate [rad/s]) the user wants, else None
 
 
 class TaskIntent(Protocol):

@@ -5,14 +5,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from sctc.episode.manual import MODES  # manual control, in switch order
 from sctc.users.experience import REGULAR, Experience
 from sctc.users.geometry import channels_for, ee_twist
 from sctc.users.intents import Intent, TaskIntent
 from sctc.users.interface import InputModel
 from sctc.users.profiles import Profile
 from sctc.users.tasks import make_intent
-
-MODES = ("translation", "rotation", "fingers")  # manual control, in switch order
 
 
 def _command(channels, trigger: bool, switch_mode: bool = False):
@@ -49,18 +48,18 @@ class _Trigger:
 
 
 class _Manual:
-    """Mode choice under manual control: stay in a mode while it helps, switch with
-    hysteresis (a switch costs dead time). Tolerances in [m] and [rad]."""
+    """Mode choice under manual control: the fingers for a grip, the wheelchair for a drive,
+    else translation or rotation, whichever the gap to the plan needs; a mode is kept while
+    it still helps (above ``keep`` of the switch-in tolerances ``pos_in`` [m], ``rot_in``
+    [rad]), since a switch costs dead time."""
 
-    def __init__(self, pos_ok=0.012, pos_bad=0.06, rot_ok=0.06, rot_bad=0.15, grip_s=2.0):
-        self.pos_ok, self.pos_bad, self.rot_ok, self.rot_bad = pos_ok, pos_bad, rot_ok, rot_bad
-        self.grip_s = grip_s
+    def __init__(self, pos_in: float = 0.012, rot_in: float = 0.06, keep: float = 0.6) -> None:
+        self.pos_in, self.rot_in, self.keep = pos_in, rot_in, keep
         self.reset()
 
     def reset(self) -> None:
         self.mode = 0
         self.t_switch = -np.inf
-        self.t_grip: float | None = None
 
     def observe_mode(self, obs) -> None:
         mode = obs.phase.removeprefix("manual:")
@@ -70,10 +69,19 @@ class _Manual:
     def wanted(self, it: Intent) -> int:
         """Index in ``MODES`` of the mode the user wants for intent ``it``."""
         if it.grip is not None:
-            return 2
-        if MODES[self.mode] == "rotation":
-            return 0 if it.rot_err < self.rot_ok or it.pos_err > self.pos_bad else 1
-        return 1 if it.pos_err < self.pos_ok and it.rot_err > self.rot_bad else 0
+            return MODES.index("fingers")
+        if it.drive is not None:
+            return MODES.index("wheelchair")
+        now = MODES[self.mode]
+        if now == "translation" and it.pos_err > self.keep * self.pos_in:
+            return self.mode
+        if now == "rotation" and it.rot_err > self.keep * self.rot_in:
+            return self.mode
+        if it.pos_err > self.pos_in:
+            return MODES.index("translation")
+        if it.rot_err > self.rot_in:
+            return MODES.index("rotation")
+        return self.mode if now in ("translation", "rotation") else 0
 
 
 class SimulatedUser:
@@ -89,7 +97,8 @@ class SimulatedUser:
 
     def __init__(self, profile: Profile, seed: int = 0, n_channels: int = 3,
                  generic: bool = False, experience: Experience = REGULAR) -> None:  # fmt: skip
-        self.profile = profile
+        self.device_profile = profile  # the device as specified
+        self.profile = experience.apply(profile)  # as this person uses it
         self.experience = experience
         self.generic = generic  # the generic user (sctc.users.goal) even for a known task
         self.n = n_channels
@@ -102,12 +111,11 @@ class SimulatedUser:
         self.seed, self.task, self.control = int(seed), task, control
         rng = np.random.default_rng([self.seed, 0x5C7C])
         self.device = InputModel(self.profile, self.n, rng)
-        self.intent: TaskIntent = make_intent(
-            task, getattr(self, "generic", False), control, self.experience, self.seed
-        )
+        self.intent: TaskIntent = make_intent(control, self.experience, self.seed)
         p = self.profile
         self.trigger = _Trigger(p.trigger_delay_s, p.trigger_hold_s, p.trigger_miss, rng)
-        self.manual = _Manual()
+        it = self.intent  # the plan's own tolerances decide when a mode is needed
+        self.manual = _Manual(getattr(it, "done_m", 0.012), getattr(it, "done_rad", 0.06))
         self._switch_pending = False
         self.last_intent: Intent | None = None
 
@@ -136,16 +144,22 @@ class SimulatedUser:
                 return np.zeros(self.n), False, True
             return np.zeros(self.n), False, False
         if MODES[m.mode] == "fingers":
-            if m.t_grip is None:
-                m.t_grip = t
             c = np.zeros(self.n)
             c[0] = 1.0 if it.grip == "close" else -1.0
-            if t - m.t_grip > m.grip_s and it.grip is not None:
-                self.intent.on_grip(it.grip)
-                m.t_grip = None
             return c, False, False
+        if MODES[m.mode] == "wheelchair":
+            fwd, yaw = it.drive or (0.0, 0.0)
+            H = np.asarray(obs.frames["wheelchair.origin"], dtype=float)
+            tw = np.concatenate([H[:3, 0] * fwd, [0.0, 0.0, yaw]])
+            return channels_for(M, tw, rot_weight=1.0), False, False
         tw = np.concatenate([it.v, np.zeros(3)] if m.mode == 0 else [np.zeros(3), it.w])
-        return self._push(channels_for(M, tw)), self.trigger(t, it.trigger), False
+        return self._push(channels_for(M, tw)), False, False
+
+    @property
+    def gave_up(self) -> bool:
+        """The user stopped trying (its patience in one phase ran out): the trial ends."""
+        it = self.intent
+        return bool(getattr(getattr(it, "goal", it), "gave_up", False))
 
     def act(self, obs):
         """The command for observation ``obs`` (``sctc.episode.observation.Command``)."""

@@ -30,7 +30,7 @@ def test_the_bundled_tasks_are_task_files():
     hinge, through = door.criterion.items
     assert (hinge.joint, hinge.ever) == ("door_hinge", True)
     assert (through.of, through.ref, through.axis) == ("wheelchair.origin", "doorway.origin", "x")
-    assert through.at_least == pytest.approx(0.65) and door.timeout_s == 150.0
+    assert through.at_least == pytest.approx(0.65) and door.timeout_s == 240.0
     assert default_tasks()["open_door"].criterion is not door.criterion  # fresh state per run
 
 

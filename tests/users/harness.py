@@ -99,11 +99,18 @@ class ManualPourLoop(PourLoop):
         th = H @ self.T_ee_obj
         frames = {f"thermos.{k}": th @ v for k, v in TH_FRAMES.items()}
         frames["mug.opening"] = self.mug @ P((0, 0, 0.1))
+        frames["mug.origin"] = self.mug
         frames["ee.tcp"] = H
         frames["wheelchair.origin"] = np.eye(4)
+        outcome = {"kind": "liquid", "value": self.liquid["in_target"], "goal": 0.8,
+                   "done": False, "source": "thermos", "target": "mug",
+                   "spilled": self.liquid["spilled"]}  # fmt: skip
+        # the user's plan is the skill (sctc.users.plan): it sees the hand and the objects
         return Observation(
             self.t, f"manual:{self.mc.mode}", (), None, frames, dict(self.liquid), H,
-            self.mc.mapping(np.eye(4)), False, "pour_water", "manual",
+            self.mc.mapping(np.eye(4)), False, "pour_water", "manual", (),
+            {"grasped": "thermos", "target": "mug"}, (outcome,),
+            {"grasped": True, "target": False}, self.mc.closed, self.rt.skill,
         )  # fmt: skip
 
     def step(self, cmd, cycles: int = 10):

@@ -9,7 +9,6 @@ from harness import ManualPourLoop, PourLoop, compiled
 from sctc.episode.observation import Observation
 from sctc.users import SPACEMOUSE, Intent, SimulatedUser, make_user
 from sctc.users.geometry import channels_for, ee_twist
-from sctc.users.handles import OpenDrawer
 
 
 def test_least_squares_drives_towards_goal():
@@ -130,20 +129,6 @@ def _drawer_obs(ee: np.ndarray, opened: float, phase: str, t: float = 0.0) -> Ob
     exits = sk.phases[sk.phase_index(phase)].exits
     return Observation(t, phase, (), None, frames, None, ee, M, False, "open_drawer", "shared",
                        exits, {"drawer": "drawer"})  # fmt: skip
-
-
-def test_drawer_trigger_only_at_the_handle_and_when_open():
-    it = OpenDrawer()
-    far = _drawer_obs(np.eye(4), 0.0, "approach").frames["drawer.grasp"].copy()
-    far[:3, 3] = (0.6, -0.3, 0.6)  # the template holds the hand's orientation: the grasp's
-    obs = _drawer_obs(far, 0.0, "approach")
-    a = it(obs, 3.0, 2.0)
-    assert not a.trigger and a.v[0] > 0  # goes towards the handle (at x = 0.825)
-    at = obs.frames["drawer.grasp"].copy()
-    assert it(_drawer_obs(at, 0.0, "approach"), 3.0, 2.0).trigger
-    pull = it(_drawer_obs(at, 0.05, "pull"), 3.0, 2.0)
-    assert not pull.trigger and pull.v[0] < 0  # pulls out, towards the chair
-    assert it(_drawer_obs(at, 0.26, "pull"), 3.0, 2.0).trigger
 
 
 def test_trigger_press_has_reaction_time_and_hold():

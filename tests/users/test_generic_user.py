@@ -3,6 +3,8 @@ states them (sctc.codegen.goals), and the task's declared outcomes: no task-spec
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from sctc import ir
 from sctc.codegen.goals import _dnf, phase_exits, steps_to_success
 from sctc.episode.episode import Episode
@@ -43,12 +45,19 @@ def test_guards_become_alternatives():
     assert all(c.get("negated") for a in alts for c in a)
 
 
-def test_unknown_tasks_get_the_generic_user():
+def test_one_user_for_every_task_and_both_controls():
+    """No task-specific user code: the generic user, which under manual control tracks its
+    own plan of the same skill with the same goal-seeking core."""
+    from sctc.users.plan import PlanIntent
     from sctc.users.tasks import make_intent
 
-    assert isinstance(make_intent("wipe_the_table"), GoalIntent)
-    assert isinstance(make_intent("open_drawer"), GoalIntent)  # shared control: generic
-    assert not isinstance(make_intent("open_drawer", control="manual"), GoalIntent)
+    assert isinstance(make_intent("shared"), GoalIntent)
+    manual = make_intent("manual")
+    assert isinstance(manual, PlanIntent) and isinstance(manual.goal, GoalIntent)
+    import sctc.users as users
+
+    left = {p.stem for p in Path(users.__file__).parent.glob("*.py")}
+    assert not left & {"pour", "handles"}
 
 
 def test_generic_user_opens_the_drawer():
@@ -94,3 +103,20 @@ def test_probing_keeps_a_channel_that_works_against_a_spring():
     assert _door_against_a_closer(0.01) > 0.6  # the user keeps pushing it open
     # judged against the best seen only, every trial looks like winning back lost ground
     assert _door_against_a_closer(float("inf")) < 0.3
+
+
+def test_the_same_user_opens_the_drawer_under_manual_control():
+    """Manual control: the user tracks its plan of the skill mode by mode, closes the hand
+    with the skill's own grasp preset, and pulls the drawer open."""
+    ep = Episode("open_drawer", make_user("spacemouse", 1), "manual", seed=1)
+    assert ep.manual_ctl.cfg.hand_close == "hook" and ep.manual_ctl.cfg.hand_open == "ready"
+    assert ep.manual_ctl.cfg.safety_force == 60.0  # the skill's (and the task's) threshold
+    modes = set()
+    while ep.advance():
+        modes.add(ep.phase)
+    res = ep.finish()
+    assert res.success, res.metrics
+    assert {"manual:translation", "manual:fingers"} <= modes
+    assert res.metrics["mode_switches"] >= 2
+    plan = ep.user.intent.plan
+    assert plan.phase in ("pull", "release")  # the plan followed the skill to its pull
