@@ -153,8 +153,6 @@ def bench_skill(
     ``step_us_by_phase`` (``{phase: {p50, p99, steps}}``), ``max_violation_unlimited``
     (cycles the step bound did not cut) and ``step_limited_cycles``,
     ``phases_visited`` and ``baseline_unsupported`` (constraints the baseline skipped)."""
-    import toppra  # noqa: F401  (import cost kept out of compile_ms)
-
     config = config or RuntimeConfig()
 
     world = dict(world) if world is not None else default_world(skill)

@@ -352,7 +352,7 @@ class AutoMotion:
     """An autonomous displacement of ``ref`` along ``dof`` by ``amount`` over ``duration``.
 
     While it runs it replaces the phase's input mappings; the runtime time-parameterises
-    it (toppra) and drives a progress value s in [0, 1].
+    it (a time-optimal trapezoid) and drives a progress value s in [0, 1].
     """
 
     ref: FrameExpr

@@ -39,7 +39,7 @@ def arm_reach() -> tuple[tuple[float, float, float], float]:
     empty for the robot."""
     try:
         # the model as sctc.control.dynamics.RobotModel builds it, without importing the
-        # controllers and the simulation (toppra, MuJoCo): `sctc lint` stays quick
+        # controllers and the simulation (MuJoCo): `sctc lint` stays quick
         import pinocchio as pin
 
         from sctc.paths import models_dir
@@ -309,7 +309,7 @@ def check_geometry(
     from sctc.codegen import compile_skill
 
     try:
-        compiled = compile_skill(skill, profiles=False)  # never stepped: no toppra
+        compiled = compile_skill(skill, profiles=False)  # never stepped: no profiles
         worlds = samples(skill, compiled, n_worlds, base=base)
     except Exception as exc:  # noqa: BLE001 - the analysis must not break lint
         return [

@@ -14,7 +14,7 @@ from sctc.codegen.goals import phase_exits
 from sctc.codegen.layout import ParamLayout
 from sctc.codegen.lower import BUILTIN_ROLES, LoweringError
 from sctc.codegen.phase import PhaseFunctions, PoseWeights, RowInfo, compile_phase
-from sctc.runtime.auto import Profile, toppra_profile
+from sctc.runtime.auto import Profile, trapezoid_profile
 
 
 @dataclass(frozen=True)
@@ -102,9 +102,9 @@ def compile_skill(
     """Lower every phase of ``skill`` (raises :class:`LoweringError` with the location).
 
     ``weights``: the projection metric (default :class:`PoseWeights()`).
-    ``profiles``: sample each auto motion's progress profile with toppra (which takes over a
-    second to import); ``False`` leaves them empty (``Profile(duration, ())``), for analyses
-    that bind the skill but never step it (the geometric lint).
+    ``profiles``: sample each auto motion's progress profile (its time-optimal trapezoid);
+    ``False`` leaves them empty (``Profile(duration, ())``), for analyses that bind the
+    skill but never step it (the geometric lint).
     """
     weights = weights or PoseWeights()
     check_skill(skill)
@@ -127,7 +127,7 @@ def compile_skill(
                 hessian=pf.hessian,
                 transitions=tuple(t.target for t in p.transitions),
                 autos=tuple(
-                    toppra_profile(a.duration) if profiles else Profile(a.duration, ())
+                    trapezoid_profile(a.duration) if profiles else Profile(a.duration, ())
                     for a in p.auto
                 ),
                 initial=p.initial,

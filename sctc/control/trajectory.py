@@ -1,13 +1,17 @@
-"""Time-parameterization of autonomous motions with toppra (e.g. "up 10 cm after the grasp")."""
+"""Time-parameterization of straight autonomous motions (e.g. "up 10 cm after the grasp").
+
+Along a straight path the time-optimal profile under per-DoF velocity and acceleration
+limits is analytic: the progress ``s`` in [0, 1] has the tightest limits of the DoFs,
+``v = min v_i / |d_i|`` and ``a = min a_i / |d_i|``, and follows a trapezoid (accelerate,
+cruise, brake) or, when ``v^2 / a > 1``, a triangle that never reaches ``v``.
+"""
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
-import toppra as ta
-import toppra.algorithm as algo
-import toppra.constraint as constraint
 
 from sctc.ir import DOFS
 
@@ -24,6 +28,23 @@ class TimedPath(NamedTuple):
         return float(np.interp(t, self.times, self.progress))
 
 
+def trapezoid(v: float, a: float, t: np.ndarray) -> tuple[np.ndarray, float]:
+    """Progress at times ``t`` [s] of the time-optimal rest-to-rest profile over ``s`` in
+    [0, 1] with speed limit ``v`` [1/s] and acceleration limit ``a`` [1/s^2]; and its
+    duration [s]."""
+    if v * v / a >= 1.0:  # a triangle: the peak speed sqrt(a) stays under v
+        v = math.sqrt(a)
+    ta = v / a  # accelerating (and braking) [s]
+    T = 1.0 / v + ta
+    t = np.clip(np.asarray(t, float), 0.0, T)
+    s = np.where(
+        t < ta,
+        0.5 * a * t * t,
+        np.where(t < T - ta, 0.5 * a * ta * ta + v * (t - ta), 1.0 - 0.5 * a * (T - t) ** 2),
+    )
+    return np.clip(s, 0.0, 1.0), T
+
+
 def time_parameterize(
     amount: np.ndarray | float,
     velocity: np.ndarray | float,
@@ -33,7 +54,7 @@ def time_parameterize(
     """Time-optimal progress profile for a straight displacement ``amount`` (per DoF).
 
     ``velocity`` and ``acceleration`` are per-DoF limits in the units of ``amount`` per
-    second (per second squared). Uses toppra on the straight path from 0 to ``amount``.
+    second (per second squared).
     """
     amount = np.atleast_1d(np.asarray(amount, dtype=float))
     if not np.any(amount):
@@ -42,21 +63,12 @@ def time_parameterize(
     alim = np.broadcast_to(np.atleast_1d(acceleration), amount.shape).astype(float)
     if np.any(vlim <= 0) or np.any(alim <= 0):
         raise ValueError("velocity and acceleration limits must be > 0")
-    way = np.linspace(0.0, 1.0, 5)[:, None] * amount[None, :]
-    path = ta.SplineInterpolator(np.linspace(0.0, 1.0, 5), way)
-    cons = [
-        constraint.JointVelocityConstraint(np.stack((-vlim, vlim), axis=1)),
-        constraint.JointAccelerationConstraint(np.stack((-alim, alim), axis=1)),
-    ]
-    inst = algo.TOPPRA(cons, path, parametrizer="ParametrizeConstAccel")
-    traj = inst.compute_trajectory(0.0, 0.0)
-    if traj is None:
-        raise RuntimeError("toppra found no time parameterization: check the limits")
-    T = float(traj.duration)
+    moving = np.abs(amount) > 0
+    v = float(np.min(vlim[moving] / np.abs(amount[moving])))
+    a = float(np.min(alim[moving] / np.abs(amount[moving])))
+    _, T = trapezoid(v, a, np.zeros(1))
     times = np.linspace(0.0, T, samples)
-    pos = traj(times)
-    k = int(np.argmax(np.abs(amount)))
-    s = np.clip(pos[:, k] / amount[k], 0.0, 1.0)
+    s, _ = trapezoid(v, a, times)
     s[-1] = 1.0
     return TimedPath(times, np.maximum.accumulate(s), T)
 

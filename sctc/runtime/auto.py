@@ -1,11 +1,11 @@
-"""Time parameterisation of autonomous motions (``ir.AutoMotion``) with toppra.
+"""Time parameterisation of autonomous motions (``ir.AutoMotion``).
 
 The geometric path is the progress ``s`` in [0, 1] (the displacement is ``amount * s``).
-toppra computes the time-optimal parameterisation under a velocity limit ``1.5 / T`` and
-an acceleration limit ``4.5 / T^2`` [1/s, 1/s^2], which is a trapezoidal profile of
-duration ``T`` with one third accelerating, one third cruising and one third braking. The
-profile is sampled once at compile time (the runtime only interpolates a table, and toppra
-is not needed to load an artifact).
+Its time-optimal parameterisation under a velocity limit ``1.5 / T`` and an acceleration
+limit ``4.5 / T^2`` [1/s, 1/s^2] is a trapezoidal profile of duration ``T`` with one third
+accelerating, one third cruising and one third braking, computed analytically
+(``sctc.control.trajectory.trapezoid``) and sampled once at compile time (the runtime only
+interpolates a table).
 """
 
 from __future__ import annotations
@@ -34,30 +34,15 @@ class Profile(NamedTuple):
         return self.s[i] * (1.0 - f) + self.s[i + 1] * f
 
 
-def toppra_profile(duration: float, n: int = N_SAMPLES) -> Profile:
-    """Trapezoidal progress profile of ``duration`` [s] computed by toppra."""
+def trapezoid_profile(duration: float, n: int = N_SAMPLES) -> Profile:
+    """The time-optimal progress profile of ``duration`` [s] under the speed limit
+    ``1.5 / T`` and the acceleration limit ``4.5 / T^2``: a trapezoid of equal thirds."""
     if not duration > 0.0:
         raise ValueError(f"auto motion duration must be > 0 s, got {duration}")
-    import toppra as ta  # compile time only
-    import toppra.algorithm as algo
-    import toppra.constraint as constraint
+    from sctc.control.trajectory import trapezoid
 
-    ta.setup_logging("WARNING")
-    path = ta.SplineInterpolator(np.linspace(0, 1, 5), np.linspace(0, 1, 5)[:, None])
-    v, a = 1.5 / duration, 4.5 / duration**2
-    inst = algo.TOPPRA(
-        [
-            constraint.JointVelocityConstraint(np.array([[-v, v]])),
-            constraint.JointAccelerationConstraint(np.array([[-a, a]])),
-        ],
-        path,
-        parametrizer="ParametrizeConstAccel",
-    )
-    traj = inst.compute_trajectory(0.0, 0.0)
-    if traj is None:
-        raise RuntimeError(f"toppra found no parameterisation for duration {duration} s")
-    ts = np.linspace(0.0, traj.duration, n)
-    s = np.clip(np.asarray(traj(ts)).ravel(), 0.0, 1.0)
+    T = float(duration)
+    s, _ = trapezoid(1.5 / T, 4.5 / T**2, np.linspace(0.0, T, n))
     s = np.maximum.accumulate(s)
     s[0], s[-1] = 0.0, 1.0
-    return Profile(float(duration), tuple(float(x) for x in s))
+    return Profile(T, tuple(float(x) for x in s))

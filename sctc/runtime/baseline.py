@@ -298,7 +298,7 @@ class Baseline:
                 )
                 H = F @ se3.euler_pose(d[:3], d[3:]) @ se3.inv(F) @ H
         for a in self.phase.auto:
-            # smooth-step progress (the baseline does not need toppra)
+            # smooth-step progress (the baseline needs no time-optimal profile)
             def s(t: float, T: float = a.duration) -> float:
                 u = min(max(t / T, 0.0), 1.0)
                 return u * u * (3 - 2 * u)
