@@ -113,6 +113,15 @@ def cmd_lint(args) -> int:
     return code
 
 
+def cmd_lsp(args) -> int:
+    try:
+        from sctc.lsp.server import main as serve
+    except ImportError as exc:
+        print(f"sctc lsp: needs the lsp extra: pip install 'sctc[lsp]' ({exc})", file=sys.stderr)
+        return 2
+    return serve()
+
+
 def cmd_fmt(args) -> int:
     from sctc.fmt import format_module
     from sctc.parse import parse_text
@@ -381,6 +390,9 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("-i", "--in-place", action="store_true", help="rewrite the files")
     g.add_argument("--check", action="store_true", help="exit 1 if a file would change")
     c.set_defaults(fn=cmd_fmt)
+
+    c = sub.add_parser("lsp", help="the language server, over stdio (for editors)")
+    c.set_defaults(fn=cmd_lsp)
 
     c = sub.add_parser("convert", help="convert between the paper's YAML and .sct")
     c.add_argument("file", metavar="SKILL")

@@ -89,18 +89,23 @@ def check_file(
     extra_roots: tuple[str, ...] = (),
     instance_classes: dict[str, str] | None = None,
     geometry: bool = False,
+    overrides: dict[str, str] | None = None,
 ) -> CheckResult:
     """Compile a skill file to IR; never raises on bad input.
 
     ``instance_classes`` maps roles to the classes of the world objects they will be bound
-    to, so that frames come from those objects (a thermos's tip, not a generic bottle's)."""
+    to, so that frames come from those objects (a thermos's tip, not a generic bottle's).
+    ``overrides``: file texts by resolved path that win over the disk (an editor's buffers)."""
     db_diags: list[Diagnostic] = []
     if db is None:  # the classes on the search path; a broken class file is a diagnostic
         db, db_diags = load_db_checked()
-    program, diags = load_program(path, extra_roots)
+    program, diags = load_program(path, extra_roots, overrides)
     diags = db_diags + diags
     if program is None:
-        return CheckResult(None, _dedupe(diags), _raw_sources(path), None)
+        raw = _raw_sources(path)
+        if overrides and str(Path(path).resolve()) in overrides:
+            raw = {str(path): overrides[str(Path(path).resolve())]}
+        return CheckResult(None, _dedupe(diags), raw, None)
     sources = program.source_map
     root = program.root
     if not root.skills:

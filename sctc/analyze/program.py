@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -12,7 +13,7 @@ from sctc.ir import Span
 from sctc.parse import ast as A
 from sctc.parse import parse_text
 from sctc.paths import skills_dir
-from sctc.source import read
+from sctc.source import decode, read
 
 MAX_IMPORTS = 200
 
@@ -103,10 +104,17 @@ def _parse_cached(text: str, path: str, yaml_kind: bool) -> tuple[A.Module | Non
     return module, tuple(d)
 
 
-def load_module(path: Path) -> tuple[A.Module | None, str | None, list[Diagnostic]]:
-    """Read and parse one file (.sct or the paper's YAML)."""
+def load_module(
+    path: Path, overrides: Mapping[str, str] | None = None
+) -> tuple[A.Module | None, str | None, list[Diagnostic]]:
+    """Read and parse one file (.sct or the paper's YAML). ``overrides``: texts by resolved
+    path that win over the disk (an editor's unsaved buffers)."""
     path = Path(path)
-    src, diags = read(path)
+    text = (overrides or {}).get(str(path.resolve()))
+    if text is not None:
+        src, diags = decode(text.encode("utf-8"), str(path))
+    else:
+        src, diags = read(path)
     if src is None:
         return None, None, diags
     module, d = _parse_cached(src.text, src.path, path.suffix in (".yaml", ".yml"))
@@ -114,11 +122,12 @@ def load_module(path: Path) -> tuple[A.Module | None, str | None, list[Diagnosti
 
 
 def load_program(
-    path: str | Path, extra_roots: tuple[str, ...] = ()
+    path: str | Path, extra_roots: tuple[str, ...] = (), overrides: Mapping[str, str] | None = None
 ) -> tuple[Program | None, list[Diagnostic]]:
-    """Load a skill file and, transitively, what it imports."""
+    """Load a skill file and, transitively, what it imports (``overrides``: as for
+    :func:`load_module`)."""
     p = Path(path)
-    root, text, diags = load_module(p)
+    root, text, diags = load_module(p, overrides)
     if root is None:
         return None, diags
     sources = [(str(p), text or "")]
@@ -142,7 +151,7 @@ def load_program(
                 )
                 break
             seen.add(target)
-            m, t, d2 = load_module(target)
+            m, t, d2 = load_module(target, overrides)
             diags += d2
             if m is None:
                 continue
