@@ -58,7 +58,7 @@ from sctc.paths import skills_dir
 from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World, bind
 from sctc.sim import Simulation, SimulationWarning, is_held
 from sctc.sim.build import scene_source
-from sctc.sim.limits import JointLimitWatch
+from sctc.sim.limits import SINGULAR, JointLimitWatch, SingularityWatch
 from sctc.sim.user import KeepOut
 
 _LOG = logging.getLogger("sctc.episode")
@@ -305,6 +305,7 @@ class Episode:
         self.keep_out = KeepOut(sim.model) if sim.scene.user is not None else None
         self._near_face = False
         self._limits = JointLimitWatch(sim.model)
+        self._singular = SingularityWatch(sim.model, sim.index.tcp_site, sim._arm_dof)
         stack.bound_speed(None)
         self._n_safety0 = len(stack.safety.events)
         stack.reset_safety()
@@ -766,8 +767,11 @@ class Episode:
             if stops:  # the stop's reaction, which the observer cannot tell from a contact
                 what = ", ".join(a.describe() for a in stops)
                 detail += f" with {what}: the arm cannot follow its target there"
+            singular = not stops and self._singular.sigma_min(sim.data) < SINGULAR
+            if singular:
+                detail += " near a singularity: the arm cannot follow its target there"
             self.rec.event(t, "safety_trip", phase, detail)
-            self.stop("joint_limit" if stops else "safety")
+            self.stop("joint_limit" if stops else "singularity" if singular else "safety")
             return
         sim.apply(out)
         sim.step()
@@ -795,6 +799,11 @@ class Episode:
                 self.rec.event(t, "joint_limit", phase, a.describe())
             for a in left:
                 self.rec.event(t, "joint_limit", phase, f"{a.joint} left its {a.side} limit")
+            if k % (10 * self._perc_every) == 0:  # 10 Hz: one SVD of the arm's Jacobian
+                sg = self._singular.update(sim.data)
+                if sg is not None:
+                    what = "near a singularity" if sg[0] else "away from the singularity"
+                    self.rec.event(t, "singularity", phase, f"{what} (sigma_min {sg[1]:.3f} m/rad)")
             if self._user_safety(t, phase):
                 return
         if k % self._perc_every == 0 and self.success_at is None and crit.done(sim):

@@ -70,3 +70,39 @@ class JointLimitWatch:
     @property
     def current(self) -> list[AtLimit]:
         return list(self._at.values())
+
+
+SINGULAR = 0.02  # [m/rad] the arm's smallest singular value under this: near a singularity
+SINGULAR_LEFT = 0.03  # and over this: away again
+
+
+class SingularityWatch:
+    """How near the arm is to a singularity: the smallest singular value of its 6 x 7
+    Jacobian at the TCP (the rotation rows scaled by ``lever`` [m], so that both halves are
+    in metres per radian of joint motion). Near one, a target the arm cannot move towards
+    shows up, like a joint stop, as an "external force"; this names it."""
+
+    def __init__(self, model: mujoco.MjModel, site: int, dofs: np.ndarray,
+                 lever: float = 0.1) -> None:  # fmt: skip
+        self.model, self.site, self.dofs, self.lever = model, int(site), np.asarray(dofs), lever
+        self._jp = np.zeros((3, model.nv))
+        self._jr = np.zeros((3, model.nv))
+        self.near = False
+
+    def sigma_min(self, data: mujoco.MjData) -> float:
+        """The smallest singular value [m/rad] now."""
+        mujoco.mj_jacSite(self.model, data, self._jp, self._jr, self.site)
+        J = np.vstack([self._jp[:, self.dofs], self.lever * self._jr[:, self.dofs]])
+        return float(np.linalg.svd(J, compute_uv=False)[-1])
+
+    def update(self, data: mujoco.MjData) -> tuple[bool, float] | None:
+        """``(entered, sigma)`` when the arm came near a singularity or left it since the
+        last call, else None."""
+        s = self.sigma_min(data)
+        if not self.near and s < SINGULAR:
+            self.near = True
+            return True, s
+        if self.near and s > SINGULAR_LEFT:
+            self.near = False
+            return False, s
+        return None

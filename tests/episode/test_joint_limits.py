@@ -49,3 +49,25 @@ def test_a_target_beyond_the_stops_stops_the_run_as_a_joint_limit(tmp_path):
     trip = [e for e in events if e["kind"] == "safety_trip"]
     assert limit and "arm_j" in limit[0]["detail"] and "limit" in limit[0]["detail"]
     assert trip and limit[0]["detail"] in trip[0]["detail"] and limit[0]["t"] <= trip[0]["t"]
+
+
+def test_a_stretched_arm_is_near_a_singularity_a_bent_one_is_not():
+    from sctc.sim.limits import SINGULAR, SingularityWatch
+    from sctc.sim.robot import ARM_HOME
+    from sctc.sim.simulation import Simulation
+
+    sim = Simulation(load_scene("door"))
+    watch = SingularityWatch(sim.model, sim.index.tcp_site, sim._arm_dof)
+    q = sim.data.qpos
+    arm = [sim.model.jnt_qposadr[mujoco.mj_name2id(sim.model, mujoco.mjtObj.mjOBJ_JOINT, n)]
+           for n in ARM_JOINTS]  # fmt: skip
+    q[arm] = ARM_HOME
+    mujoco.mj_forward(sim.model, sim.data)
+    assert watch.sigma_min(sim.data) > 2 * SINGULAR and watch.update(sim.data) is None
+    q[arm] = 0.0  # straight out: the elbow's axis and the wrist's line up
+    mujoco.mj_forward(sim.model, sim.data)
+    entered, sigma = watch.update(sim.data)
+    assert entered and sigma < SINGULAR
+    q[arm] = ARM_HOME
+    mujoco.mj_forward(sim.model, sim.data)
+    assert watch.update(sim.data)[0] is False  # left again
