@@ -91,6 +91,7 @@ def manifest(skill: CompiledSkill) -> dict:
                 "controller": p.controller,
                 "exits": list(p.exits),
                 "drive_timeout": p.drive_timeout,
+                "shapes": list(p.shapes),
                 "functions": {k: f"functions/{p.name}/{k}.casadi" for k in sorted(p.functions)},
             }
         )
@@ -260,6 +261,7 @@ def load(path: str | os.PathLike, use_c: bool = False) -> CompiledSkill:
                 controller=p["controller"],
                 exits=tuple(p.get("exits", ())),
                 drive_timeout=p.get("drive_timeout"),
+                shapes=tuple(p.get("shapes", ())),
             )
         )
     iface = m["interface"]

@@ -159,14 +159,17 @@ def _run(
     seed: int,
     out: Path,
     viewer: bool,
-    video: bool,
+    video: bool | str,
     max_time: float | None,
     world: str | None,
     pose_error=(0.0, 0.0),
     vary: bool = False,
+    rerun: str | None = None,
 ) -> int:
     from sctc.episode import EpisodeError, run_episode
+    from sctc.episode.rerun_log import RerunError
     from sctc.episode.start import StartError
+    from sctc.episode.video import VideoError
     from sctc.users import make_user
 
     try:
@@ -184,8 +187,10 @@ def _run(
             world=world,
             pose_error=pose_error,
             vary_seed=seed if vary else None,
+            rerun=rerun,
         )
-    except (EpisodeError, StartError, ValueError, ImportError, OSError, KeyError) as exc:
+    except (EpisodeError, StartError, ValueError, ImportError, OSError, KeyError,
+            VideoError, RerunError) as exc:  # fmt: skip
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
         print(f"\nsctc run: {msg}", file=sys.stderr)
         return 1
@@ -263,6 +268,7 @@ def cmd_run(args) -> int:
         args.world,
         err,
         args.vary,
+        args.rerun,
     )
 
 
@@ -364,7 +370,13 @@ def register(sub) -> None:
     c.add_argument("--control", choices=("shared", "manual"), default="shared")
     c.add_argument("--seed", type=int, default=0)
     c.add_argument("--viewer", action="store_true", help="open MuJoCo's interactive viewer")
-    c.add_argument("--video", action="store_true", help="record a video (needs MUJOCO_GL=egl)")
+    c.add_argument("--video", nargs="?", const=True, default=False, metavar="FILE.mp4",
+                   help="record an H.264 MP4 at real time (default OUT/video.mp4; needs "
+                   "MUJOCO_GL=egl and pip install 'sctc[video]')")  # fmt: skip
+    c.add_argument("--rerun", metavar="FILE.rrd",
+                   help="record the run for rerun: meshes and poses, the end-effector "
+                   "poses, the constraints, the phase, inputs and wrenches (pip install "
+                   "'sctc[rerun]')")  # fmt: skip
     c.add_argument("--out", metavar="DIR", help="where to write the log, metrics and report")
     c.add_argument("--max-time", type=float, metavar="S", help="simulated time limit [s]")
     _add_pose_error(c, "perception error on every object pose")

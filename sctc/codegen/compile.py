@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 
 from sctc import ir
-from sctc.codegen.goals import phase_exits
+from sctc.codegen.goals import phase_exits, phase_shapes
 from sctc.codegen.layout import ParamLayout
 from sctc.codegen.lower import BUILTIN_ROLES, LoweringError
 from sctc.codegen.phase import PhaseFunctions, PoseWeights, RowInfo, compile_phase
@@ -34,6 +34,8 @@ class CompiledPhase:
     exits: tuple[dict, ...] = ()
     # ``auto drive``: the time limit [s] of the chair's parking (its goal: "drive_goal")
     drive_timeout: float | None = None
+    # the geometric constraints as drawable shapes (sctc.codegen.goals.phase_shapes): JSON
+    shapes: tuple[dict, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -135,6 +137,7 @@ def compile_skill(
                 controller=_jsonable(dataclasses.asdict(p.controller)),
                 exits=ex,
                 drive_timeout=p.drive.timeout if p.drive is not None else None,
+                shapes=phase_shapes(p),
             )
         )
     return CompiledSkill(

@@ -22,6 +22,7 @@ Expressions: ``{"kind": "distance", "a": F, "b": F, "dofs": [...], "weights": [.
 from __future__ import annotations
 
 import itertools
+import math
 from collections import deque
 
 from sctc import ir
@@ -124,3 +125,23 @@ def phase_exits(skill: ir.Skill) -> tuple[tuple[dict, ...], ...]:
         )
         for p in skill.phases
     )
+
+
+def _plain(v):
+    if isinstance(v, tuple):
+        return [_plain(x) for x in v]
+    if isinstance(v, float) and not math.isfinite(v):
+        return "inf" if v > 0 else "-inf"
+    return v
+
+
+def phase_shapes(p: ir.Phase) -> tuple[dict, ...]:
+    """The phase's geometric constraints as drawable shapes (JSON): ``kind`` (cone,
+    cylinder, plane, sphere, box), the constraint's ``name``, its reference frame ``ref``
+    (:func:`frame_json`) and ``params`` in SI units, as ``ir.Manifold`` documents them."""
+    out = []
+    for c in p.constraints:
+        if isinstance(c, ir.Manifold):
+            out.append({"kind": c.kind, "name": c.name, "ref": frame_json(c.ref),
+                        "params": {k: _plain(v) for k, v in c.params}})  # fmt: skip
+    return tuple(out)

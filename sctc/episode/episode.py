@@ -253,6 +253,7 @@ class Episode:
         vary_seed: int | None = None,
         native: bool = True,
         in_hand_rate_hz: float = 10.0,
+        rerun: str | Path | None = None,
     ) -> None:
         task = resolve_task(task)
         if control not in CONTROLS:
@@ -387,10 +388,16 @@ class Episode:
         self.phase_index = 0 if control != "shared" else self.rt.phase_index
         self.params: ControllerParams | None = None
         self.renderer = None
-        if video and self.out_dir is not None:
+        if video and (self.out_dir is not None or not isinstance(video, bool)):
             from sctc.episode.video import VideoWriter
 
-            self.renderer = VideoWriter(sim, self.out_dir)
+            at = None if isinstance(video, bool) else Path(video)
+            self.renderer = VideoWriter(sim, self.out_dir or at.parent, path=at)
+        self.rerun = None  # the rerun recording (sctc.episode.rerun_log)
+        if rerun is not None:
+            from sctc.episode.rerun_log import RerunRecorder
+
+            self.rerun = RerunRecorder(sim, rerun, skill if control == "shared" else None)
         self.steps = int(math.ceil(self.timeout / dt))
         self.k = 0
         self.finished = False
@@ -521,6 +528,7 @@ class Episode:
     def _native_ok(self) -> bool:
         return (self._nrt is not None and not self.finished and self.drive is None
                 and not self.hold and not self._base.active and self.renderer is None
+                and self.rerun is None
                 and self.params is not None and self._nrt.ready(self.params))  # fmt: skip
 
     def _native_chunk(self, n: int) -> None:
@@ -791,6 +799,10 @@ class Episode:
             mi = self.manual_ctl.mode_index if self.manual_ctl else -1
             self.rec.row(t, self.phase_index, u4, self.H_tar, out.H_cmd, out.H_tcp,
                          state.H_chair, out.wrench, mi, lq, bool(cmd.switch_mode))  # fmt: skip
+            if self.rerun is not None:
+                self.rerun.log(t, self.phase, self.phase_index if self.rt is not None else -1,
+                               ch, trigger, self.H_tar, out.H_cmd, out.H_tcp, out.wrench,
+                               self.frames, self.inst_of)  # fmt: skip
         sim = self.sim
         if k % self._perc_every == 0:
             self._hold_weight()
@@ -923,8 +935,10 @@ class Episode:
             metrics["liquid_spilled_fraction"] = round(lq["spilled"], 4)
             metrics["liquid_in_source_fraction"] = round(lq["in_source"], 4)
         log_path = video_path = None
+        if self.renderer is not None:
+            video_path = self.renderer.close()
+        if self.rerun is not None:
+            metrics["rerun"] = str(self.rerun.close())
         if self.out_dir is not None:
-            if self.renderer is not None:
-                video_path = self.renderer.close()
             log_path = rec.write(self.out_dir, metrics)
         return EpisodeResult(success, metrics, log_path, self.out_dir, reason, video_path)

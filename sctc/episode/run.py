@@ -48,7 +48,7 @@ def run_episode(
     out_dir: str | Path | None = None,
     max_time_s: float | None = None,
     viewer: bool = False,
-    video: bool = False,
+    video: bool | str | Path = False,
     progress: Callable[[dict], None] | None = None,
     *,
     world: str | None = None,
@@ -59,6 +59,7 @@ def run_episode(
     settle_s: float = 1.0,
     hook: Callable[[float, Simulation], None] | None = None,
     vary_seed: int | None = None,
+    rerun: str | Path | None = None,
 ) -> EpisodeResult:
     """Run ``task`` with ``user`` until success, abort, a safety trip or the timeout.
 
@@ -73,13 +74,14 @@ def run_episode(
     ranges, drawn from this seed (``sctc.episode.vary``; the offsets are in the metrics).
     ``viewer``: MuJoCo's viewer, the keyboard replacing ``user``.
     With ``out_dir``, writes ``log.npz``, ``events.json`` and ``metrics.json`` (and
-    ``video.gif`` + frames with ``video``).
+    ``video.mp4`` with ``video``, or the MP4 at the path ``video`` names). ``rerun``: a
+    rerun recording written there (``sctc.episode.rerun_log``).
     """
     vuser = _ViewerUser() if viewer else None
     ep = Episode(task, vuser or user, control, seed, out_dir, max_time_s, video, progress,
                  world=world, pose_error=pose_error, manual=manual, user_rate_hz=user_rate_hz,
                  perception_rate_hz=perception_rate_hz, settle_s=settle_s,
-                 hook=hook, vary_seed=vary_seed)  # fmt: skip
+                 hook=hook, vary_seed=vary_seed, rerun=rerun)  # fmt: skip
     if vuser is None:
         while ep.advance():
             pass

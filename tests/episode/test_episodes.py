@@ -2,6 +2,7 @@
 advance as expected, and the log, events and metrics are written with the documented keys."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 from scripted_users import ScriptedUser
@@ -116,7 +117,39 @@ def test_pour_water_pours_into_the_mug(tmp_path):
     assert log["liquid_in_target"][-1] >= 0.8
 
 
-def test_video_frames_offscreen(tmp_path):  # MUJOCO_GL=egl (tests/conftest.py)
-    r = run_episode("open_drawer", ScriptedUser(), out_dir=tmp_path, max_time_s=0.5, video=True)
-    assert r.video_path is not None and r.video_path.exists()
-    assert len(list((tmp_path / "frames").glob("*.png"))) >= 4
+def test_video_is_an_mp4_at_real_time(tmp_path):  # MUJOCO_GL=egl (tests/conftest.py)
+    import imageio_ffmpeg
+
+    r = run_episode("open_drawer", ScriptedUser(), out_dir=tmp_path, max_time_s=0.6, video=True)
+    assert r.video_path == tmp_path / "video.mp4"
+    frames = imageio_ffmpeg.read_frames(str(r.video_path))  # a decoder reads it back
+    meta = next(frames)
+    n = sum(1 for f in frames if len(f) == 640 * 480 * 3)
+    assert meta["codec"] == "h264" and meta["size"] == (640, 480) and meta["fps"] == 25.0
+    assert n == 15  # 0.6 s at 25 frames per simulated second: it plays at real time
+    at = tmp_path / "elsewhere" / "clip.mp4"
+    r = run_episode("open_drawer", ScriptedUser(), out_dir=tmp_path / "b", max_time_s=0.2,
+                    video=at)  # fmt: skip
+    assert r.video_path == at and at.stat().st_size > 0
+
+
+def test_a_rerun_recording_that_rerun_reads(tmp_path):
+    """``--rerun``: rerun's own CLI verifies the file and finds every stream in it."""
+    import shutil
+    import subprocess
+    import sys
+
+    from sctc.users import make_user
+
+    rrd = tmp_path / "run.rrd"
+    r = run_episode("open_drawer", make_user("semg", 0), out_dir=tmp_path, max_time_s=1.0,
+                    rerun=rrd)  # fmt: skip
+    assert r.metrics["rerun"] == str(rrd)
+    exe = shutil.which("rerun") or str(Path(sys.executable).with_name("rerun"))
+    subprocess.run([exe, "rrd", "verify", str(rrd)], check=True, capture_output=True)
+    out = subprocess.run([exe, "rrd", "print", str(rrd)], check=True, capture_output=True,
+                         text=True).stdout  # fmt: skip
+    for path in ("/world/bodies/", "/world/ee/target", "/world/ee/command", "/world/ee/measured",
+                 "/world/constraints/0_cone", "/phase", "/input/x1", "/input/trigger",
+                 "/wrench/force"):  # fmt: skip
+        assert path in out, path
