@@ -924,6 +924,10 @@ class Episode:
             timeout_s=round(self.timeout, 3),
             final_phase=self.phase,
         )
+        plan = getattr(getattr(self.user, "intent", None), "plan", None)
+        if self.control != "shared" and plan is not None:
+            # manual control has modes, not phases: the step of the task the user was at
+            metrics["plan_phase"] = plan.phase
         if self.offsets:
             metrics["placement_offsets"] = [o.as_dict() for o in self.offsets]
         if self.control == "shared":

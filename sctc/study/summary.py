@@ -31,7 +31,10 @@ def summarize(records: list[dict]) -> dict:
     for r in records:
         reasons[r["reason"]] = reasons.get(r["reason"], 0) + 1
         if not r.get("success"):
-            key = f"{r['reason']} in {r.get('final_phase') or '?'}"
+            where = r.get("final_phase") or "?"
+            if r.get("plan_phase"):  # manual control: the task's step, then the mode
+                where = f"{r['plan_phase']} ({where})"
+            key = f"{r['reason']} in {where}"
             by_phase[key] = by_phase.get(key, 0) + 1
     lo, hi = wilson(k, n)
     mi = median_iqr([r["time_s"] for r in ok])

@@ -128,6 +128,7 @@ def run_trial(trial: Trial) -> dict:
             time_s=float(m.get("completion_time_s", math.nan)),
             timeout_s=float(m.get("timeout_s", math.nan)),
             final_phase=m.get("final_phase"),
+            plan_phase=m.get("plan_phase"),
             mode_switches=int(m.get("mode_switches", 0)),
             safety_trips=int(m.get("safety_trips", 0)),
             input_effort=float(m.get("input_effort", math.nan)),

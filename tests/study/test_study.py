@@ -61,6 +61,17 @@ def test_tiny_study_two_workers():
         assert {"time_s_mean", "success_rate", "mode_switches_mean"} <= set(c)
     assert seen[-1] == (2, 2)
     assert all(r["reason"] != "error" for r in res["trials"]), res["trials"]
+    manual = next(r for r in res["trials"] if r["control"] == "manual")
+    # manual control reports the task's step the user was at, beside the mode
+    assert manual["final_phase"].startswith("manual:")
+    assert manual["plan_phase"] in {"lift", "carry", "tilt", "pour", "done"}, manual
+
+
+def test_manual_failures_are_counted_by_the_plan_phase():
+    r = _rec("open_door", "manual", False, 240.0) | {"final_phase": "manual:rotation",
+                                                     "plan_phase": "press"}  # fmt: skip
+    s = study.aggregate([r])["tasks"]["open_door"]["manual"]
+    assert s["failures_by_phase"] == {"timeout in press (manual:rotation)": 1}
 
 
 @pytest.mark.skipif(not SIM, reason="SCTC_SKIP_SIM_TESTS=1")
