@@ -313,6 +313,16 @@ def format_table(result: dict) -> str:
             f"{tb['slowdown']:.3f}x; updates {tb['update_hz_min']} Hz per tab (target ≥ 10); "
             f"paced: {p['late_chunks']} late 10 ms chunks, {tb['paced_update_hz_min']} Hz"
         )
+        br = tb.get("browser") or {}
+        if br.get("measured"):
+            lines.append(
+                f"tablet.browser  Chromium showing the 3D view ({br['view_frames_hz']} frames/s, "
+                f"{br['view_geoms']} geoms): loop {br['realtime']:.2f}x real time (target 1.0), "
+                f"cycle p50 {br['cycle_us']['p50']:.0f} us, p99 {br['cycle_us']['p99']:.0f} us, "
+                f"{br['late_chunks']} late 10 ms chunks"
+            )
+        elif br:
+            lines.append(f"tablet.browser  not measured: {br['why']}")
     cl = result.get("cli")
     if cl:
         lines += _cli_lines(cl)

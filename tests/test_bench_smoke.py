@@ -60,6 +60,9 @@ def test_bench_quick_tablet():
         assert r[k]["cycle_us"]["p50"] > 0 and r[k]["wall_s"] > 0
     assert r["slowdown"] > 0
     assert r["update_hz_min"] > 0 and r["watched"]["message_bytes"] > 100
+    br = r["browser"]  # Chromium showing the 3D view, paced to real time
+    assert br["measured"], br
+    assert br["view_frames_hz"] > 0 and br["view_geoms"] > 30 and br["realtime"] > 0
 
 
 def test_bench_quick_controller_and_scenes():

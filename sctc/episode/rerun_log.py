@@ -16,11 +16,11 @@ On the ``sim`` timeline [s]:
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
-import mujoco
 import numpy as np
+
+from sctc.viz.shapes import shape_lines
 
 
 class RerunError(RuntimeError):
@@ -36,64 +36,6 @@ def _rerun():
             "(or pip install rerun-sdk)"
         ) from exc
     return rr
-
-
-_AXES = {"x": 0, "y": 1, "z": 2}
-
-
-def _num(v, big: float) -> float:
-    if isinstance(v, str):
-        v = float(v)
-    return max(-big, min(big, float(v)))
-
-
-def _axis(params: dict) -> tuple[int, float]:
-    a = str(params.get("axis", "z"))
-    return _AXES[a[-1]], (-1.0 if a.startswith("-") else 1.0)
-
-
-def shape_lines(shape: dict, H: np.ndarray, n: int = 32) -> list[np.ndarray]:
-    """Line strips [m] (world) that draw ``shape`` (``CompiledPhase.shapes``) whose
-    reference frame is at ``H`` (4x4): a cone's rim and sides (30 cm long), a cylinder's
-    end circles and sides (unbounded ends clipped to 40 cm), a plane's 60 cm square, a
-    sphere's three great circles, a box's edges."""
-    kind, p = shape["kind"], shape["params"]
-    R, o = H[:3, :3], H[:3, 3]
-    t = np.linspace(0.0, 2 * math.pi, n + 1)
-    if kind in ("cone", "cylinder"):
-        i, sign = _axis(p)
-        ax = sign * R[:, i]
-        u, v = R[:, (i + 1) % 3], R[:, (i + 2) % 3]
-        if kind == "cone":
-            L = 0.3
-            r = L * math.tan(float(p.get("half_angle", 0.3)))
-            rim = o + L * ax + r * (np.outer(np.cos(t), u) + np.outer(np.sin(t), v))
-            sides = [np.stack([o, rim[k]]) for k in range(0, n, n // 8)]
-            return [rim, *sides]
-        rad = float(p.get("radius", 0.1))
-        lo, hi = _num(p.get("min_height", "-inf"), 0.4), _num(p.get("max_height", "inf"), 0.4)
-        ring = rad * (np.outer(np.cos(t), u) + np.outer(np.sin(t), v))
-        a, b = o + lo * ax + ring, o + hi * ax + ring
-        return [a, b, *[np.stack([a[k], b[k]]) for k in range(0, n, n // 8)]]
-    if kind == "plane":
-        i, sign = _axis(p)
-        c = o + sign * R[:, i] * float(p.get("offset", 0.0))
-        u, v = R[:, (i + 1) % 3] * 0.3, R[:, (i + 2) % 3] * 0.3
-        return [np.stack([c + u + v, c - u + v, c - u - v, c + u - v, c + u + v])]
-    if kind == "sphere":
-        r = float(p.get("radius", 0.1))
-        return [o + r * (np.outer(np.cos(t), R[:, a]) + np.outer(np.sin(t), R[:, b]))
-                for a, b in ((0, 1), (1, 2), (2, 0))]  # fmt: skip
-    if kind == "box":
-        lo = np.array([_num(x, 2.0) for x in p.get("lo", (-0.1,) * 3)])
-        hi = np.array([_num(x, 2.0) for x in p.get("hi", (0.1,) * 3)])
-        c = [np.array([x, y, z]) for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-             for z in (lo[2], hi[2])]  # fmt: skip
-        w = [o + R @ q for q in c]
-        edges = [(0, 1), (0, 2), (0, 4), (1, 3), (1, 5), (2, 3), (2, 6), (3, 7), (4, 5),
-                 (4, 6), (5, 7), (6, 7)]  # fmt: skip
-        return [np.stack([w[a], w[b]]) for a, b in edges]
-    return []
 
 
 class RerunRecorder:
@@ -115,45 +57,35 @@ class RerunRecorder:
 
     def _log_geoms(self) -> list[int]:
         """Every visible geom once (static), under its body; returns the bodies drawn."""
+        from sctc.sim.visuals import drawn_bodies, mesh_arrays, visuals
+
         rr, m, rec = self.rr, self.sim.model, self.rec
-        G = mujoco.mjtGeom
-        bodies: set[int] = set()
-        for g in range(m.ngeom):
-            if m.geom_rgba[g, 3] == 0.0 or m.geom_group[g] > 2:
-                continue
-            b = int(m.geom_bodyid[g])
-            path = f"world/bodies/b{b}/g{g}"
-            size, kind = m.geom_size[g], m.geom_type[g]
-            color = (np.clip(m.geom_rgba[g], 0, 1) * 255).astype(np.uint8)
-            if kind == G.mjGEOM_BOX:
-                arch = rr.Boxes3D(half_sizes=[size[:3]], colors=[color], fill_mode="solid")
-            elif kind == G.mjGEOM_SPHERE:
-                arch = rr.Ellipsoids3D(half_sizes=[[size[0]] * 3], colors=[color],
-                                       fill_mode="solid")  # fmt: skip
-            elif kind == G.mjGEOM_ELLIPSOID:
-                arch = rr.Ellipsoids3D(half_sizes=[size[:3]], colors=[color], fill_mode="solid")
-            elif kind == G.mjGEOM_CAPSULE:
+        vis = [v for v in visuals(m) if v.kind != "plane"]  # the floor is left out
+        for v in vis:
+            size = np.asarray(v.size)
+            color = (np.asarray(v.rgba) * 255).astype(np.uint8)
+            if v.kind == "box":
+                arch = rr.Boxes3D(half_sizes=[size], colors=[color], fill_mode="solid")
+            elif v.kind in ("sphere", "ellipsoid"):
+                half = [size[0]] * 3 if v.kind == "sphere" else size
+                arch = rr.Ellipsoids3D(half_sizes=[half], colors=[color], fill_mode="solid")
+            elif v.kind == "capsule":
                 arch = rr.Capsules3D(lengths=[2 * size[1]], radii=[size[0]], colors=[color],
                                      translations=[[0, 0, -size[1]]])  # fmt: skip
-            elif kind == G.mjGEOM_CYLINDER:
+            elif v.kind == "cylinder":
                 arch = rr.Cylinders3D(lengths=[2 * size[1]], radii=[size[0]], colors=[color],
                                       fill_mode="solid")  # fmt: skip
-            elif kind == G.mjGEOM_MESH:
-                i = int(m.geom_dataid[g])
-                va, vn = m.mesh_vertadr[i], m.mesh_vertnum[i]
-                fa, fn = m.mesh_faceadr[i], m.mesh_facenum[i]
-                arch = rr.Mesh3D(vertex_positions=m.mesh_vert[va : va + vn],
-                                 triangle_indices=m.mesh_face[fa : fa + fn],
+            else:  # a mesh
+                vert, face = mesh_arrays(m, v.mesh)
+                arch = rr.Mesh3D(vertex_positions=vert, triangle_indices=face,
                                  albedo_factor=color)  # fmt: skip
-            else:  # planes (the floor) and heightfields are left out
-                continue
-            q = m.geom_quat[g]  # w, x, y, z
-            rec.log(path, rr.Transform3D(translation=m.geom_pos[g],
+            q = v.quat  # w, x, y, z
+            path = f"world/bodies/b{v.body}/g{v.geom}"
+            rec.log(path, rr.Transform3D(translation=v.pos,
                                          quaternion=rr.Quaternion(xyzw=[q[1], q[2], q[3], q[0]])),
                     static=True)  # fmt: skip
             rec.log(path, arch, static=True)
-            bodies.add(b)
-        return sorted(bodies)
+        return drawn_bodies(vis)
 
     def _axes(self, path: str, H: np.ndarray, length: float = 0.08) -> None:
         rr = self.rr

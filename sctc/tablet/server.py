@@ -1,9 +1,9 @@
 """The tablet's web server: the page and its live channel on one local port.
 
-``websockets`` serves both. Plain HTTP requests get the page's three static files and two
-JSON endpoints (``/api/state``, ``/api/tasks``) through ``process_request``; ``/live`` is the
-WebSocket. Each tab gets a ``hello`` (its id), the task list, the running task's diagram
-and then the state at ``rate_hz``. Messages from tabs go through
+``websockets`` serves both. Plain HTTP requests get the page's static files and three JSON
+endpoints (``/api/state``, ``/api/tasks``, ``/api/scene``: the 3D view's geometry) through
+``process_request``; ``/live`` is the WebSocket. Each tab gets a ``hello`` (its id), the task
+list, the running task's diagram and then the state at ``rate_hz``. Messages from tabs go through
 :func:`sctc.tablet.protocol.parse_message`; rejected ones are answered with an ``error`` and
 counted, a flood is rate limited, and none of it reaches the control loop.
 """
@@ -29,6 +29,7 @@ STATIC = {
     "/index.html": ("index.html", "text/html; charset=utf-8"),
     "/app.js": ("app.js", "text/javascript; charset=utf-8"),
     "/style.css": ("style.css", "text/css; charset=utf-8"),
+    "/scene.js": ("scene.js", "text/javascript; charset=utf-8"),
 }
 RATE_PER_S = 100.0  # messages a tab may send per second (burst: twice that)
 
@@ -78,6 +79,8 @@ class TabletServer:
         if path == "/api/state":
             body = json.dumps(self.loop.latest or {}).encode()
             return _response(conn, 200, body, "application/json")
+        if path == "/api/scene":  # the 3D view's geometry, once per model
+            return _response(conn, 200, self.tablet.scene_json, "application/json")
         if path == "/api/tasks":
             body = json.dumps(self.tablet.tasks_message()).encode()
             return _response(conn, 200, body, "application/json")

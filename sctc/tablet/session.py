@@ -154,6 +154,10 @@ class Tablet:
         self.rejected = 0
         self.last_input: tuple[tuple[float, ...], bool] = ((0.0, 0.0, 0.0), False)
         self.log: deque[str] = deque(maxlen=8)
+        self.scene_json: bytes = b"{}"  # the 3D view's geometry (GET /api/scene)
+        self.scene_id = 0
+        self._scene_model = None
+        self._scene_bodies: list[int] = []
         self.reload_world()
 
     # ------------------------------------------------------------------ world and tasks
@@ -447,6 +451,7 @@ class Tablet:
         thr = float(r.params.safety_force) if r.params is not None else 0.0
         snap["safety"] = {"tripped": bool(out.tripped) if out is not None else False,
                           "force": round(force, 2), "threshold": round(thr, 1)}  # fmt: skip
+        snap["scene"] = self._scene_state(r, sim)
         frames = sim.frames()
         objs = {}
         for inst in self.world.instances if self.world else ():
@@ -473,6 +478,46 @@ class Tablet:
             if objs.get(n, {}).get("held") or is_grasped(sim.model, sim.data, n)
         )  # fmt: skip
         return snap
+
+    # ------------------------------------------------------------------ the 3D view
+    def _scene_state(self, r, sim) -> dict:
+        """The live part of the 3D view: the bodies' poses, the TCP target and the active
+        phase's constraints as line strips [m] (world). The geometry itself (one message per
+        model, ``scene_json``) is served apart, at ``/api/scene``."""
+        import json
+
+        from sctc.sim.visuals import body_poses, scene_message
+
+        if sim.model is not self._scene_model:
+            self.scene_id += 1
+            msg = scene_message(sim.model, self.scene_id)
+            self._scene_bodies = msg["body_ids"]
+            self.scene_json = json.dumps(msg, separators=(",", ":")).encode()
+            self._scene_model = sim.model
+        out: dict = {"id": self.scene_id, "pose": body_poses(sim.data, self._scene_bodies)}
+        if isinstance(r, Episode):
+            H = np.asarray(r.H_tar)
+            out["target"] = np.round(H[:3, :4].T.ravel(), 4).tolist()  # column-major 4x3
+            out["lines"] = _constraint_lines(r)
+        return out
+
+
+def _constraint_lines(ep: Episode) -> list[list[list[float]]]:
+    """The shapes of the episode's current phase where they are now, as line strips."""
+    if ep.rt is None or ep.frames is None or not 0 <= ep.phase_index < len(ep.skill.phases):
+        return []
+    from types import SimpleNamespace
+
+    from sctc.users.goal import View
+    from sctc.viz.shapes import shape_lines
+
+    view = View(SimpleNamespace(frames=ep.frames, roles=ep.inst_of))
+    out = []
+    for sh in getattr(ep.skill.phases[ep.phase_index], "shapes", ()):
+        H = view.frame(sh["ref"])
+        if H is not None:
+            out += [np.round(s, 3).tolist() for s in shape_lines(sh, H, n=24)]
+    return out
 
 
 def _short(label: str, n: int = 34) -> str:

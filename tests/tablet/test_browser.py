@@ -5,6 +5,7 @@ chosen, the phase changes while a simulated user works, the keyboard's head swit
 input between devices, and the task list follows the world file.
 """
 
+import json
 import os
 import shutil
 import time
@@ -128,3 +129,64 @@ def test_the_task_list_changes_with_the_world(browser, kitchen):
     world.write_text(text)
     os.utime(world, (2.1e9, 2.1e9))
     page.locator("#tasks li[data-skill=pour_water]").wait_for(timeout=WAIT_MS)
+
+
+@pytest.fixture
+def drawer(tmp_path):
+    world = tmp_path / "drawer.yaml"
+    world.write_text(resolve_world_path("drawer").read_text())
+    h = start_tablet(str(world), port=0, user="spacemouse", speed=1.0)
+    yield h
+    h.close()
+
+
+def _pixels(page, path: Path):
+    import numpy as np
+    from PIL import Image
+
+    page.locator("#scene").screenshot(path=str(path))
+    return np.asarray(Image.open(path).convert("RGB"), dtype=np.int16)
+
+
+def test_the_3d_view_draws_the_robot_and_the_constraint(browser, drawer, tmp_path):
+    import numpy as np
+
+    h = drawer
+    page = browser.new_page(viewport={"width": 1400, "height": 900})
+    page.goto(h.url)
+    page.locator("#role[data-role=controller]").wait_for(timeout=WAIT_MS)
+    page.locator("#tasks li[data-skill=open_drawer]").click()
+    page.locator("#status[data-status=running]").wait_for(timeout=WAIT_MS)
+    # hold the scene still in the approach phase, whose cone is drawn
+    deadline = time.monotonic() + WAIT_S
+    while time.monotonic() < deadline:
+        snap = h.loop.latest or {}
+        if snap.get("phase") == "approach" and snap.get("scene", {}).get("lines"):
+            break
+        time.sleep(0.05)
+    h.loop.stop()
+    h.loop.join(10)
+    last = h.loop.latest
+    assert last["phase"] == "approach" and last["scene"]["lines"], last.get("phase")
+    n_geoms = len(json.loads(h.tablet.scene_json)["geoms"])
+    frames = "Number(document.querySelector('#scene').dataset.frames)"
+    page.wait_for_function(
+        f"document.querySelector('#phase').innerText === 'approach' && {frames} > 0 && "
+        f"Number(document.querySelector('#scene').dataset.geoms) === {n_geoms}",
+        timeout=WAIT_MS)  # fmt: skip
+    shown = _pixels(page, tmp_path / "scene.png")
+    f0 = page.evaluate(frames)
+    page.evaluate("sctcScene.showRobot(false)")
+    page.wait_for_function(f"{frames} > {f0}", timeout=WAIT_MS)
+    hidden = _pixels(page, tmp_path / "scene_no_robot.png")
+    page.evaluate("sctcScene.showRobot(true)")
+    background = np.array([237, 242, 247])  # the clear colour (0.93, 0.95, 0.97)
+    drawn = np.abs(shown - background).sum(axis=2) > 30
+    assert drawn.mean() > 0.3, drawn.mean()  # the floor, the room, the robot
+    robot = np.abs(shown - hidden).sum(axis=2) > 30
+    assert robot.mean() > 0.02, robot.mean()  # EDAN covers a real part of the view
+    r, g, b = shown[..., 0], shown[..., 1], shown[..., 2]
+    orange = (r > 200) & (g > 100) & (g < 180) & (b < 60)  # the cone, (1.0, 0.55, 0.0)
+    assert orange.sum() > 50, orange.sum()
+    if os.environ.get("SCTC_UPDATE_DOCS"):
+        shutil.copy(tmp_path / "scene.png", DOCS / "tablet-scene.png")

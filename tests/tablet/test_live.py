@@ -111,3 +111,31 @@ def test_a_leaving_controller_leaves_the_robot_holding(tablet):
         a.send(json.dumps({"type": "resume"}))
         assert wait_for(lambda: not tablet.tablet.hold)
     assert wait_for(lambda: tablet.tablet.hold and tablet.tablet.controller is None)
+
+
+def test_the_scene_geometry_matches_the_live_poses(tablet):
+    """/api/scene holds the model's visible geoms once; each state carries the poses of the
+    bodies they hang on, which are MuJoCo's own."""
+    import urllib.request
+
+    import numpy as np
+
+    with connect(ws_url(tablet)) as w:
+        st = recv_until(w, "state")
+    with urllib.request.urlopen(tablet.url + "api/scene", timeout=WAIT_S) as r:
+        scene = json.loads(r.read())
+    assert scene["type"] == "scene" and scene["id"] == st["scene"]["id"]
+    bodies = scene["body_ids"]
+    assert len(st["scene"]["pose"]) == 7 * len(bodies)
+    assert all(0 <= g["row"] < len(bodies) for g in scene["geoms"])
+    m = tablet.tablet.robot.sim.model
+    names = {m.body(b).name: i for i, b in enumerate(bodies)}
+    robot = {g["row"] for g in scene["geoms"] if g["robot"]}
+    assert names["arm_link4"] in robot and names["hand"] in robot
+    assert names["wheelchair"] in robot
+    # the arm stands still at home: its link's pose in the state is MuJoCo's, to 0.1 mm
+    d = tablet.tablet.robot.sim.data
+    row = names["arm_link4"]
+    pose = np.array(st["scene"]["pose"][7 * row : 7 * row + 7])
+    assert np.allclose(pose[:3], d.xpos[bodies[row]], atol=1e-3)
+    assert abs(abs(float(pose[3:] @ d.xquat[bodies[row]])) - 1.0) < 1e-3

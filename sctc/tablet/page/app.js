@@ -162,6 +162,7 @@ function showState(s) {
   const lp = s.loop || {};
   $("#loop").textContent = `control loop: ${lp.realtime ?? "—"}× real time, cycle p50 ` +
     `${lp.cycle_us_p50 ?? "—"} µs, p99 ${lp.cycle_us_p99 ?? "—"} µs; ${s.watchers} tab(s)`;
+  if (typeof sctcScene !== "undefined") sctcScene.update(s.scene, s.chair);
   $("#log").replaceChildren(...(s.log || []).slice().reverse().map((t) => {
     const li = document.createElement("li"); li.textContent = t; return li;
   }));
