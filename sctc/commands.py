@@ -130,8 +130,9 @@ def _world_task(skill, path: Path, world: str | None, binds: list[str]):
     return task_for_world(skill, path, wfile.path, wfile.scene, binding.roles)
 
 
-def _live(progress_every: float = 0.5):
-    """A progress line: rewritten in place on a terminal, a line every 5 s otherwise."""
+def _live(progress_every: float = 0.5, width: int = 20):
+    """A progress line: on a terminal a bar of the simulated time against the task's
+    timeout, rewritten in place; a line every 5 s otherwise."""
     tty = sys.stderr.isatty()
     every = progress_every if tty else 5.0
     state = {"last": -1e9}
@@ -144,6 +145,10 @@ def _live(progress_every: float = 0.5):
         pct = 100 * float(info.get("progress", 0.0))
         rt = info.get("realtime")
         line = f"  t = {t:6.1f} s   phase {info.get('phase', '?'):<12s}  {pct:5.1f} %"
+        limit = info.get("timeout")
+        if tty and limit:
+            n = min(width, int(width * t / float(limit)))
+            line = f"  [{'#' * n}{'.' * (width - n)}] of {float(limit):.0f} s" + line[1:]
         if rt:
             line += f"   {rt:.1f}x real time"
         sys.stderr.write(("\r" + line) if tty else (line + "\n"))

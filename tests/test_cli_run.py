@@ -160,3 +160,15 @@ def test_a_start_the_arm_cannot_reach_is_a_message_not_a_traceback(tmp_path):
               "semg", "--max-time", "1", "--out", str(tmp_path / "run"))  # fmt: skip
     assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr
     assert "no arm posture reaches the start pose before 'door'" in r.stderr
+
+
+def test_the_run_progress_bar_fills_against_the_timeout(capsys, monkeypatch):
+    import sys
+
+    from sctc.commands import _live
+
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    show = _live(width=10)
+    show({"time": 30.0, "phase": "pull", "progress": 0.5, "realtime": 4.0, "timeout": 120.0})
+    err = capsys.readouterr().err
+    assert "[##........] of 120 s" in err and "phase pull" in err and "4.0x real time" in err

@@ -835,6 +835,7 @@ class Episode:
                     "phase": phase,
                     "progress": crit.progress(sim),
                     "realtime": self.realtime_factor,
+                    "timeout": self.timeout,
                 }  # fmt: skip
             )
 

@@ -125,13 +125,36 @@ def library(cache_dir: Path | None = None, source_file: Path = SOURCE) -> Path:
     _LOG.warning("compiling sctc's native %s (once per machine, under a minute)", source_file.name)
     try:
         folder.mkdir(parents=True, exist_ok=True)
-        subprocess.run(command(tc, source_file, tmp), check=True, capture_output=True, text=True)
+        _compile(command(tc, source_file, tmp), source_file.name)
         os.replace(tmp, lib)  # atomic: parallel processes may build the same library
     except (OSError, subprocess.CalledProcessError) as exc:
         tmp.unlink(missing_ok=True)
         detail = getattr(exc, "stderr", "") or str(exc)
         raise NativeUnavailable(f"compiling {source_file.name} failed: {detail[-2000:]}") from exc
     return lib
+
+
+def _compile(cmd: list[str], name: str, every_s: float = 0.5) -> None:
+    """Run the compiler; on a terminal, show the time it has taken so far on stderr."""
+    import sys
+    import time
+
+    tty = sys.stderr.isatty()
+    t0 = time.monotonic()
+    with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as p:
+        while True:
+            try:
+                out, err = p.communicate(timeout=every_s)
+                break
+            except subprocess.TimeoutExpired:
+                if tty:
+                    spin = "|/-\\"[int((time.monotonic() - t0) / every_s) % 4]
+                    sys.stderr.write(f"\r  {spin} compiling {name}: {time.monotonic() - t0:4.0f} s")
+                    sys.stderr.flush()
+        if tty:
+            sys.stderr.write(f"\r  compiled {name} in {time.monotonic() - t0:.0f} s{' ' * 10}\n")
+    if p.returncode:
+        raise subprocess.CalledProcessError(p.returncode, cmd, out, err)
 
 
 def load(cache_dir: Path | None = None) -> ctypes.CDLL:

@@ -118,3 +118,17 @@ def test_without_a_compiler_the_python_cycle_runs(monkeypatch, tmp_path):
     assert native_cycle(sim, stack) is None
     res = run_closed_loop(sim, stack, 0.05, ControllerParams(), H0)
     assert stack.native is False and res.steps == 50 and not res.last.tripped
+
+
+def test_the_compiler_runs_with_its_time_shown_and_its_errors_kept(capsys, monkeypatch):
+    import subprocess
+    import sys
+
+    from sctc.native.build import _compile
+
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    _compile([sys.executable, "-c", "import time; time.sleep(0.3)"], "cycle.cpp", every_s=0.1)
+    assert "compiling cycle.cpp" in capsys.readouterr().err
+    with pytest.raises(subprocess.CalledProcessError) as e:
+        _compile([sys.executable, "-c", "import sys; sys.exit('bad line 3')"], "skill.cpp")
+    assert e.value.returncode == 1 and "bad line 3" in e.value.stderr
