@@ -516,6 +516,7 @@ class Interface:
     trigger: bool = True
     linear_rate: float = 0.10  # [m/s] at full deflection
     angular_rate: float = 0.50  # [rad/s] at full deflection
+    span: Span | None = None  # the `interface:` line, where one is written
 
 
 @dataclass(frozen=True)

@@ -198,6 +198,19 @@ def _exp_so3(w: ca.SX) -> ca.SX:
     return ca.SX.eye(3) + ca.sin(th) / th * K + (1 - ca.cos(th)) / th**2 * ca.mtimes(K, K)
 
 
+_SQP = {
+    "qpsol": "qrqp",
+    "print_header": False,
+    "print_iteration": False,
+    "print_time": False,
+    "print_status": False,
+    "max_iter": 60,
+    "error_on_fail": False,
+    "show_eval_warnings": False,  # a NaN at an Euler angle's pole: that start is dropped
+    "qpsol_options": {"print_iter": False, "print_header": False, "error_on_fail": False},
+}
+
+
 class PhaseProblem:
     """The hard constraints of one phase, as functions of a pose displacement ``d`` (6)."""
 
@@ -212,7 +225,9 @@ class PhaseProblem:
         H0 = Pose3.from_matrix(ca.DM(sample.ee.ravel(order="F")))
         self._p0 = sample.ee[:3, 3].copy()
         self.H = Pose3(ca.mtimes(_exp_so3(self.d[3:6]), H0.R), H0.p + self.d[0:3])
-        self.scope = Scope(self.H, ca.SX(ca.DM(sample.P)), compiled.layout)
+        self._R = ca.Function("R", [self.d], [self.H.R])
+        self.scope_P, self.layout, self.omit = ca.SX(ca.DM(sample.P)), compiled.layout, omit
+        self.scope = Scope(self.H, self.scope_P, self.layout)
         g, lo, hi = [], [], []
         for i, c in enumerate(phase.constraints):
             if not c.softness.hard or i == omit:
@@ -250,20 +265,7 @@ class PhaseProblem:
             "s",
             "sqpmethod",
             nlp,
-            {
-                "qpsol": "qrqp",
-                "print_header": False,
-                "print_iteration": False,
-                "print_time": False,
-                "print_status": False,
-                "max_iter": 60,
-                "error_on_fail": False,
-                "qpsol_options": {
-                    "print_iter": False,
-                    "print_header": False,
-                    "error_on_fail": False,
-                },
-            },
+            _SQP,
         )
         rng = np.random.default_rng(1)
         best = math.inf
@@ -286,6 +288,57 @@ class PhaseProblem:
             if best <= TOL and len(self.solutions) >= keep:
                 break
         return best
+
+    def min_violation_joints(self, q, fk, W, lo, hi, restarts: int = 4, seeds=()) -> float:
+        """Smallest violation [m or rad] of the hard rows over arm postures ``q`` within
+        [``lo``, ``hi``] [rad], the tool pose ``fk`` (R, p in the chair's frame) placed by
+        the chair's pose ``W`` (4x4); from ``seeds`` (postures), the middle of the range
+        and ``restarts - 1`` random postures."""
+        from sctc.codegen.lower import Scope
+        from sctc.geometry import Pose3
+
+        Rc, pc = fk
+        Wd = ca.DM(W)
+        H = Pose3(ca.mtimes(Wd[:3, :3], Rc), ca.mtimes(Wd[:3, :3], pc) + Wd[:3, 3])
+        scope = Scope(H, self.scope_P, self.layout)
+        viol = []
+        for i, c in enumerate(self.phase.constraints):
+            if not c.softness.hard or i == self.omit:
+                continue
+            for row in scope.rows(c):
+                if math.isfinite(row.lo):
+                    viol.append(ca.fmax(row.lo - row.expr, 0))
+                if math.isfinite(row.hi):
+                    viol.append(ca.fmax(row.expr - row.hi, 0))
+        if not viol:
+            return 0.0
+        f = ca.sumsqr(ca.vertcat(*viol))
+        solver = ca.nlpsol("j", "sqpmethod", {"x": q, "f": f + 1e-8 * ca.sumsqr(q)}, _SQP)
+        fv = ca.Function("f", [q], [ca.sqrt(f)])
+        rng = np.random.default_rng(2)
+        best = math.inf
+        starts = [*seeds, 0.5 * (lo + hi)] + [rng.uniform(lo, hi) for _ in range(restarts - 1)]
+        for x0 in starts:
+            try:
+                x = np.array(solver(x0=x0, lbx=lo, ubx=hi)["x"]).ravel()
+            except RuntimeError:
+                continue
+            for cand in (x, x0):  # a failed step (NaN) leaves its start to judge
+                if np.all(np.isfinite(cand)):
+                    best = min(best, float(fv(np.clip(cand, lo, hi))))
+            if best <= TOL:
+                break
+        return best
+
+    def poses(self) -> list[np.ndarray]:
+        """World poses (4x4) of the solutions :meth:`min_violation` found feasible."""
+        out = []
+        for x in self.solutions:
+            H = np.eye(4)
+            H[:3, :3] = np.array(self._R(x))
+            H[:3, 3] = self._p0 + x[:3]
+            out.append(H)
+        return out
 
     def positions(self) -> list[np.ndarray]:
         """World positions [m] of the poses :meth:`min_violation` found feasible."""
@@ -418,25 +471,130 @@ def joint_reachable(p_chair: np.ndarray, restarts: int = 8, tol: float = 0.01) -
     return False
 
 
+def _rot(axis: np.ndarray, q: ca.SX) -> ca.SX:
+    """Rotation by ``q`` [rad] about the unit ``axis`` (Rodrigues)."""
+    K = ca.DM([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return ca.DM.eye(3) + ca.sin(q) * K + (1 - ca.cos(q)) * ca.mtimes(K, K)
+
+
+_AXES_OF = {"RX": (1.0, 0.0, 0.0), "RY": (0.0, 1.0, 0.0), "RZ": (0.0, 0.0, 1.0)}
+
+
+def arm_fk(q: ca.SX) -> tuple[ca.SX, ca.SX] | None:
+    """The tool frame's rotation and position [m] in the wheelchair's frame as CasADi
+    expressions of the 7 arm joints ``q`` [rad], from Pinocchio's EDAN; None without it."""
+    got = _arm_model()
+    if got is None:
+        return None
+    pin, model, _, tcp, _ = got
+    frame = model.frames[tcp]
+    chain = []
+    j = frame.parentJoint
+    while j > 0:
+        chain.append(j)
+        j = model.parents[j]
+    R, p = ca.SX(ca.DM.eye(3)), ca.SX(ca.DM.zeros(3))
+    k = 0
+    for j in reversed(chain):
+        M = model.jointPlacements[j]
+        R, p = ca.mtimes(R, ca.DM(M.rotation)), p + ca.mtimes(R, ca.DM(M.translation))
+        name = model.names[j]
+        if not name.startswith("arm_j"):  # the chair's own joints, at zero
+            continue
+        short = model.joints[j].shortname()
+        if short == "JointModelRevoluteUnaligned":
+            axis = np.asarray(model.joints[j].extract().axis, float)
+        else:
+            axis = np.array(_AXES_OF[short[-2:]])
+        R = ca.mtimes(R, _rot(axis, q[k]))
+        k += 1
+    P = frame.placement
+    return ca.mtimes(R, ca.DM(P.rotation)), p + ca.mtimes(R, ca.DM(P.translation))
+
+
+def _ik_pose(T: np.ndarray, starts: int = 3, iters: int = 150) -> tuple[float, np.ndarray]:
+    """Damped least-squares inverse kinematics of the tool to the pose ``T`` (4x4, chair
+    frame) within the joint limits: the smallest error found [m, rad / 3] and its arm
+    posture [rad]."""
+    pin, model, data, tcp, arm = _arm_model()
+    lo, hi = model.lowerPositionLimit[arm], model.upperPositionLimit[arm]
+    target = pin.SE3(T[:3, :3], T[:3, 3])
+    rng = np.random.default_rng(3)
+    best, best_q = math.inf, 0.5 * (lo + hi)
+    for k in range(starts):
+        q = np.zeros(model.nq)
+        q[arm] = 0.5 * (lo + hi) if k == 0 else rng.uniform(lo, hi)
+        for _ in range(iters):
+            pin.forwardKinematics(model, data, q)
+            pin.updateFramePlacement(model, data, tcp)
+            e = pin.log6(data.oMf[tcp].actInv(target)).vector
+            err = float(np.linalg.norm(e[:3]) + np.linalg.norm(e[3:]) / 3.0)
+            if err < best:
+                best, best_q = err, q[arm].copy()
+            if err < 1e-4:
+                return best, best_q
+            pin.computeJointJacobians(model, data, q)
+            J = pin.getFrameJacobian(model, data, tcp, pin.ReferenceFrame.LOCAL)[:, arm]
+            dq = J.T @ np.linalg.solve(J @ J.T + 1e-3 * np.eye(6), e)
+            q[arm] = np.clip(q[arm] + 0.5 * dq, lo, hi)
+    return best, best_q
+
+
+def pose_reachable(problem: PhaseProblem, sample: Sample, restarts: int = 4) -> bool:
+    """Is there an arm posture within the joint limits whose tool pose (position and
+    orientation) satisfies every hard row of ``problem``? (The chair stays where
+    ``sample`` puts it.) Inverse kinematics to the poses the Cartesian search found first;
+    then a search over the joints themselves, seeded with the closest postures."""
+    got = _arm_model()
+    q = ca.SX.sym("q", 7)
+    fk = arm_fk(q)
+    if got is None or fk is None:
+        return True
+    _, model, _, _, arm = got
+    lo, hi = model.lowerPositionLimit[arm], model.upperPositionLimit[arm]
+    Winv = np.linalg.inv(sample.wheelchair)
+    seeds = []
+    for H in problem.poses():
+        err, qa = _ik_pose(Winv @ H)
+        if err < 1e-3:
+            return True
+        seeds.append(qa)
+    v = problem.min_violation_joints(q, fk, sample.wheelchair, lo, hi, restarts, seeds)
+    return v <= TOL
+
+
 def _beyond_joint_limits(p: ir.Phase, problem: PhaseProblem, sample: Sample) -> list:
-    """A phase all of whose sampled poses lie where no arm posture within the joint limits
-    puts the hand (inside the reach sphere, but behind or beside the shoulder, say)."""
+    """A phase none of whose allowed poses (position and orientation) an arm posture
+    within the joint limits reaches: inside the reach sphere, but behind or beside the
+    shoulder, say, or in front with the hand turned where the wrist cannot turn it."""
     if problem.min_violation(starts=8, keep=4) > TOL or not problem.solutions:
+        return []
+    if pose_reachable(problem, sample):
         return []
     W = sample.wheelchair
     Winv = np.linalg.inv(W)
-    for pw in problem.positions():
-        if joint_reachable((Winv @ np.append(pw, 1.0))[:3]):
-            return []
+    where = any(joint_reachable((Winv @ np.append(pw, 1.0))[:3]) for pw in problem.positions())
+    what = "the orientations" if where else "the poses"
     return [
         warning(
             "beyond-joint-limits",
-            f"the hand cannot reach the poses phase `{p.name}` allows: no arm posture within "
+            f"the hand cannot reach {what} phase `{p.name}` allows: no arm posture within "
             "the joint limits puts it there (at run time the arm stops at a joint limit)",
-            _culprit_span(p),
-            "move the target region nearer the front of the arm, or let the chair follow",
+            _angle_span(p) if where else _culprit_span(p),
+            "widen the orientation constraint, or turn it towards the arm"
+            if where
+            else "move the target region nearer the front of the arm, or let the chair follow",
         )
     ]
+
+
+def _angle_span(p: ir.Phase) -> ir.Span | None:
+    """The first hard constraint of ``p`` on an angle (where the orientation is written)."""
+    for c in p.constraints:
+        e = getattr(c, "expr", None)
+        if c.softness.hard and isinstance(e, ir.Dof) and e.dof in ("roll", "pitch", "yaw"):
+            return c.span
+    return _culprit_span(p)
 
 
 def _culprit_span(p: ir.Phase) -> ir.Span | None:

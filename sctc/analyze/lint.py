@@ -224,7 +224,7 @@ def check_channels(skill: ir.Skill) -> list[Diagnostic]:
                 warning(
                     "unused-channel",
                     f"input channel `{ch}` is mapped in no phase",
-                    skill.phases[0].span if skill.phases else None,
+                    skill.interface.span or (skill.phases[0].span if skill.phases else None),
                     "map it, or drop it from `interface:`",
                 )
             )

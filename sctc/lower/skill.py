@@ -107,7 +107,7 @@ class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
         scope = Scope(self.db, roles, {}, channels, trigger, goal)
         self.scope = scope
         self.el = ExprLowerer(scope, self.diags, self.kind)
-        iface = ir.Interface(channels, trigger)
+        iface = ir.Interface(channels, trigger, span=sk.interface.span if sk.interface else None)
         if sk.rates is not None:
             try:
                 iface = dataclasses.replace(
