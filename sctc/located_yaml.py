@@ -132,10 +132,14 @@ class _Builder:
         raise YamlError("yaml-node", "unsupported YAML node", self.span(node))
 
 
+# libyaml's parser where the wheel has it: the same nodes and marks, a tenth of the time
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def load_located(text: str, path: str) -> LV | None:
     """Parse YAML text into located values; raises YamlError with a position."""
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        node = yaml.compose(text, Loader=_LOADER)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
