@@ -158,6 +158,7 @@ class Tablet:
         self.scene_id = 0
         self._scene_model = None
         self._scene_bodies: list[int] = []
+        self._lines: dict = {}  # constraint strips in their frames (_constraint_lines)
         self.reload_world()
 
     # ------------------------------------------------------------------ world and tasks
@@ -336,6 +337,7 @@ class Tablet:
             self.log.append(self.message)
             return
         self.task_info = info
+        self._lines = {}  # the last task's constraint strips
         self.robot = ep
         self.status, self.message = "running", ""
         self.log.append(f"started {entry.id}")
@@ -498,12 +500,14 @@ class Tablet:
         if isinstance(r, Episode):
             H = np.asarray(r.H_tar)
             out["target"] = np.round(H[:3, :4].T.ravel(), 4).tolist()  # column-major 4x3
-            out["lines"] = _constraint_lines(r)
+            out["lines"] = _constraint_lines(r, self._lines)
         return out
 
 
-def _constraint_lines(ep: Episode) -> list[list[list[float]]]:
-    """The shapes of the episode's current phase where they are now, as line strips."""
+def _constraint_lines(ep: Episode, cache: dict) -> list[list[list[float]]]:
+    """The shapes of the episode's current phase where they are now, as line strips. Each
+    shape's strips are drawn once in its reference frame (``cache``, by phase and shape)
+    and only moved with that frame here."""
     if ep.rt is None or ep.frames is None or not 0 <= ep.phase_index < len(ep.skill.phases):
         return []
     from types import SimpleNamespace
@@ -513,10 +517,18 @@ def _constraint_lines(ep: Episode) -> list[list[list[float]]]:
 
     view = View(SimpleNamespace(frames=ep.frames, roles=ep.inst_of))
     out = []
-    for sh in getattr(ep.skill.phases[ep.phase_index], "shapes", ()):
+    for k, sh in enumerate(getattr(ep.skill.phases[ep.phase_index], "shapes", ())):
         H = view.frame(sh["ref"])
-        if H is not None:
-            out += [np.round(s, 3).tolist() for s in shape_lines(sh, H, n=24)]
+        if H is None:
+            continue
+        key = (ep.phase_index, k)
+        local = cache.get(key)
+        if local is None:
+            strips = shape_lines(sh, np.eye(4), n=24)
+            local = cache[key] = (np.vstack(strips), np.cumsum([len(x) for x in strips])[:-1])
+        pts, cuts = local
+        world = np.round(pts @ H[:3, :3].T + H[:3, 3], 3)
+        out += [w.tolist() for w in np.split(world, cuts)]
     return out
 
 

@@ -53,8 +53,18 @@ def kitchen(tmp_path):
     h.close()
 
 
-def test_choose_pour_water_and_watch_the_phases(browser, kitchen, tmp_path):
-    h, _ = kitchen
+@pytest.fixture
+def kitchen_paced(tmp_path):
+    """The kitchen at real time: a person watches the phases go by."""
+    world = tmp_path / "kitchen.yaml"
+    world.write_text(resolve_world_path("kitchen").read_text())
+    h = start_tablet(str(world), port=0, user="spacemouse", speed=1.0)
+    yield h
+    h.close()
+
+
+def test_choose_pour_water_and_watch_the_phases(browser, kitchen_paced, tmp_path):
+    h = kitchen_paced
     page = browser.new_page(viewport={"width": 1400, "height": 900})
     page.goto(h.url)
     pour = page.locator("#tasks li[data-skill=pour_water]")
@@ -64,8 +74,11 @@ def test_choose_pour_water_and_watch_the_phases(browser, kitchen, tmp_path):
     pour.click()
     page.locator("#status[data-status=running]").wait_for(timeout=WAIT_MS)
     assert page.locator("#fsm svg").count() == 1
-    page.locator("#fsm .current[data-phase=lift]").wait_for(timeout=WAIT_MS)
-    assert "automatic" in page.locator("#mapping").inner_text()
+    # the lift is automatic, and the page says so while it lasts
+    page.wait_for_function(
+        "document.querySelector('#fsm .current[data-phase=lift]') !== null && "
+        "document.querySelector('#mapping').innerText.includes('automatic')",
+        timeout=WAIT_MS)  # fmt: skip
     # the simulated user carries the thermos: the phase changes, the mapping follows
     page.locator("#phase", has_text="carry").or_(page.locator("#phase", has_text="tilt")).wait_for(
         timeout=WAIT_MS)  # fmt: skip
