@@ -29,13 +29,14 @@ from sctc import ir
 from sctc.codegen.compile import CompiledPhase, CompiledSkill
 from sctc.codegen.layout import ParamLayout
 from sctc.codegen.phase import PoseWeights, RowInfo
+from sctc.errors import SctcError
 from sctc.runtime.auto import Profile
 
 FORMAT = "sctc-artifact/1"
 FUNCTION_NAMES = ("start", "iter", "rows", "guards", "hmap")
 
 
-class ArtifactError(RuntimeError):
+class ArtifactError(SctcError, RuntimeError):
     """A broken or incompatible artifact; the message says what to do."""
 
 

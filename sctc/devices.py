@@ -9,10 +9,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sctc.errors import SctcError
+
 DEVICES = ("spacemouse", "gamepad")
 
 
-class DeviceError(RuntimeError):
+class DeviceError(SctcError, RuntimeError):
     """A device is missing or its driver package is not installed; the message says how to
     fix it."""
 

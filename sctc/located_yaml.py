@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import yaml
 from yaml.constructor import SafeConstructor
 
+from sctc.errors import SctcError
 from sctc.ir import Span
 
 MAX_NODES = 200_000
@@ -27,7 +28,7 @@ _SCALAR_TAGS = {
 }
 
 
-class YamlError(Exception):
+class YamlError(SctcError):
     def __init__(self, code: str, message: str, span: Span, hint: str | None = None):
         super().__init__(message)
         self.code, self.message, self.span, self.hint = code, message, span, hint

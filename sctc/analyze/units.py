@@ -10,6 +10,8 @@ import math
 import re
 from typing import NamedTuple
 
+from sctc.errors import SctcError
+
 
 class Dim(NamedTuple):
     length: int = 0
@@ -97,7 +99,7 @@ def describe(dim: Dim) -> str:
     return "a quantity of " + "*".join(parts)
 
 
-class UnitError(ValueError):
+class UnitError(SctcError, ValueError):
     pass
 
 

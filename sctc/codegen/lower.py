@@ -8,6 +8,7 @@ import casadi as ca
 
 from sctc import ir
 from sctc.codegen.layout import ParamLayout
+from sctc.errors import SctcError
 from sctc.geometry import Pose3, Row, axis_angle, smooth_norm, weighted_distance
 from sctc.geometry import manifolds as mf
 
@@ -19,7 +20,7 @@ BUILTIN_ROLES = ("world", "wheelchair")
 FACING_BLEND = 0.02
 
 
-class LoweringError(ValueError):
+class LoweringError(SctcError, ValueError):
     """An IR construct that cannot be lowered; ``where`` names the phase/constraint."""
 
     def __init__(self, message: str, where: str = "", span: ir.Span | None = None):

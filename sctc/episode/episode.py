@@ -39,6 +39,7 @@ from sctc.episode.start import POWER_GRASP, start_at_home, start_before, start_i
 from sctc.episode.tasks import TaskSpec, default_tasks
 from sctc.episode.vary import Offset, draw
 from sctc.episode.vary import apply as apply_offsets
+from sctc.errors import SctcError
 from sctc.frontend import check_file
 from sctc.ir import ControllerParams, HandCommand
 from sctc.native.build import NativeUnavailable
@@ -102,7 +103,7 @@ class EpisodeResult(NamedTuple):
     video_path: Path | None = None
 
 
-class EpisodeError(ValueError):
+class EpisodeError(SctcError, ValueError):
     """The task cannot run (skill does not compile, world does not fit); says what to fix."""
 
 

@@ -20,10 +20,11 @@ from pathlib import Path
 
 import numpy as np
 
+from sctc.errors import SctcError
 from sctc.viz.shapes import shape_lines
 
 
-class RerunError(RuntimeError):
+class RerunError(SctcError, RuntimeError):
     """rerun-sdk is missing; the message says what to install."""
 
 

@@ -10,6 +10,7 @@ import numpy as np
 
 from sctc.control import ControllerStack, RobotModel
 from sctc.control.ik import solve_ik
+from sctc.errors import SctcError
 from sctc.ir import ControllerParams, HandCommand
 from sctc.sim import Simulation, is_grasped, load_scene
 from sctc.sim.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS
@@ -19,7 +20,7 @@ APPROACH_BACK = 0.06  # [m] the pre-grasp pose sits this far back along the appr
 POWER_GRASP = HandCommand("power", stiffness=1.0)
 
 
-class StartError(RuntimeError):
+class StartError(SctcError, RuntimeError):
     """The start condition could not be set up physically (IK or grasp failed)."""
 
 

@@ -36,6 +36,7 @@ from sctc.episode.outcomes import (
 )
 from sctc.episode.tasks import TaskSpec
 from sctc.episode.vary import VaryGroup
+from sctc.errors import SctcError
 from sctc.ir import Span
 from sctc.located_yaml import LV, YamlError, load_located, unknown_keys
 from sctc.objects.db import ObjectDB, load_db_checked, parse_quantity
@@ -47,7 +48,7 @@ TASK_KEYS = ("skill", "world", "bind", "start", "tracked", "timeout", "safety_fo
 OUTCOME_KINDS = ("skill", "liquid", "joint", "offset", "reach")
 
 
-class TaskFileError(ValueError):
+class TaskFileError(SctcError, ValueError):
     """A task file does not load; ``diagnostics`` say where and why."""
 
     def __init__(self, diagnostics: list[Diagnostic]):

@@ -10,10 +10,11 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from sctc.errors import SctcError
 from sctc.sim import Simulation
 
 
-class VideoError(RuntimeError):
+class VideoError(SctcError, RuntimeError):
     """No encoder or no OpenGL context; the message says how to get one."""
 
 

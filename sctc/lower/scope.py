@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 from sctc import ir
 from sctc.diagnostics import Diagnostic, did_you_mean, error
+from sctc.errors import SctcError
 from sctc.objects.db import ObjectDB, Property
 from sctc.parse import ast as A
 
@@ -26,7 +27,7 @@ WORLD = ir.WorldFrame("world", "origin")
 BUILTIN_ROLES = {"ee": "ee", "wheelchair": "wheelchair", "world": "world"}
 
 
-class ResolveError(Exception):
+class ResolveError(SctcError):
     def __init__(self, diag: Diagnostic):
         super().__init__(diag.message)
         self.diag = diag

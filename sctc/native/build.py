@@ -21,6 +21,8 @@ import tempfile
 from pathlib import Path
 from typing import NamedTuple
 
+from sctc.errors import SctcError
+
 _LOG = logging.getLogger("sctc.native")
 SOURCE = Path(__file__).with_name("cycle.cpp")  # the control cycle (Pinocchio, MuJoCo)
 SKILL_SOURCE = Path(__file__).with_name("skill.cpp")  # the runtime's cycle (proxsuite)
@@ -36,7 +38,7 @@ _DEFINES = (
 )
 
 
-class NativeUnavailable(RuntimeError):
+class NativeUnavailable(SctcError, RuntimeError):
     """The compiled cycle cannot be built here; the Python cycle runs instead."""
 
 

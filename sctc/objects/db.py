@@ -19,6 +19,7 @@ from pathlib import Path
 
 from sctc.analyze import units as U
 from sctc.diagnostics import Diagnostic, did_you_mean, error
+from sctc.errors import SctcError
 from sctc.ir import IDENTITY, Pose, Span
 from sctc.located_yaml import LV, YamlError, load_located, unknown_keys
 from sctc.objects.expr import ExprError, Quantity, coordinate
@@ -33,7 +34,7 @@ HOLDING_PRESETS = ("power", "pinch", "hook", "hold")
 _QUANTITY = re.compile(r"^\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*([A-Za-z*/]*)\s*$")
 
 
-class ObjectDBError(ValueError):
+class ObjectDBError(SctcError, ValueError):
     """The object classes do not load; ``diagnostics`` say where and why."""
 
     def __init__(self, diagnostics: list[Diagnostic]):

@@ -15,6 +15,7 @@ from collections.abc import Mapping
 from typing import NamedTuple
 
 from sctc.analyze import units as U
+from sctc.errors import SctcError
 
 _TOKEN = re.compile(
     r"\s*(?:(?P<num>(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)(?:\s*(?P<unit>(?:[A-Za-z]+)"
@@ -22,7 +23,7 @@ _TOKEN = re.compile(
 )
 
 
-class ExprError(ValueError):
+class ExprError(SctcError, ValueError):
     """An expression does not parse, names an unknown property or mixes units."""
 
 

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 from lark import Token, Transformer, v_args
 
+from sctc.errors import SctcError
 from sctc.ir import Span
 from sctc.parse import ast as A
 
 
-class BuildError(Exception):
+class BuildError(SctcError):
     """A construct the grammar accepts but the AST cannot hold (reported as a diagnostic)."""
 
     def __init__(self, code: str, message: str, span: Span, hint: str | None = None):

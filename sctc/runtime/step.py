@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 
 from sctc.codegen.layout import ParamLayout
+from sctc.errors import SctcError
 from sctc.runtime import se3
 from sctc.runtime.projection import ProjectionConfig, ProjectionResult, Projector
 
@@ -106,7 +107,7 @@ class RuntimeConfig:
     projection: ProjectionConfig = ProjectionConfig()
 
 
-class BindError(ValueError):
+class BindError(SctcError, ValueError):
     """The world does not fit the skill; the message lists what is missing."""
 
 

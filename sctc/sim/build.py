@@ -15,13 +15,14 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from sctc.errors import SctcError
 from sctc.ir import Pose
 from sctc.objects.db import ObjectDB
 from sctc.objects.world import World
 from sctc.sim.user import SeatedUser, add_user, seated_user
 
 
-class BuildError(ValueError):
+class BuildError(SctcError, ValueError):
     """An object's model cannot be built (its builder or MJCF file is wrong)."""
 
 

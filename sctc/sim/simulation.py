@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING, NamedTuple
 import mujoco
 import numpy as np
 
+from sctc.errors import SctcError
 from sctc.sim.frames import frame_poses, site_pose
 from sctc.sim.liquid import LiquidCosim
 from sctc.sim.robot import BASE_JOINTS
@@ -21,7 +22,7 @@ _EYE4 = np.eye(4)
 _WARNINGS = {int(v): k for k, v in mujoco.mjtWarning.__members__.items() if k != "mjNWARNING"}
 
 
-class SimulationWarning(RuntimeError):
+class SimulationWarning(SctcError, RuntimeError):
     """MuJoCo raised a warning (instability, too many contacts, ...)."""
 
 

@@ -25,6 +25,8 @@ import json
 import math
 from typing import NamedTuple
 
+from sctc.errors import SctcError
+
 MAX_BYTES = 2048
 DEVICES = ("arm", "wheelchair", "tablet")
 _FIELDS = {
@@ -60,7 +62,7 @@ def _number(v: object) -> float | None:
     return f if math.isfinite(f) else None
 
 
-class _DuplicateKey(Exception):
+class _DuplicateKey(SctcError):
     pass
 
 

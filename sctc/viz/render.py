@@ -7,13 +7,14 @@ import shutil
 import subprocess
 from collections import deque
 
+from sctc.errors import SctcError
 from sctc.viz.graph import Graph, Node
 
 COLORS = {"initial": "#1f6feb", "success": "#1a7f37", "abort": "#cf222e", "phase": "#57606a"}
 MAX_LINES = 8  # per node, in diagrams; the HTML tables hold everything
 
 
-class GraphvizMissing(RuntimeError):
+class GraphvizMissing(SctcError, RuntimeError):
     """`dot` is not installed; the message says how to install it."""
 
 

@@ -12,11 +12,12 @@ import yaml
 
 from sctc import fmt
 from sctc.analyze import units as U
+from sctc.errors import SctcError
 from sctc.ir import DOFS
 from sctc.parse import ast as A
 
 
-class ExportError(ValueError):
+class ExportError(SctcError, ValueError):
     pass
 
 

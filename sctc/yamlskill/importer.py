@@ -11,6 +11,7 @@ import math
 from pathlib import Path
 
 from sctc.diagnostics import Diagnostic, did_you_mean, error
+from sctc.errors import SctcError
 from sctc.ir import DOFS, Span
 from sctc.located_yaml import LV, YamlError, load_located
 from sctc.objects.db import ObjectDB, load_db
@@ -46,7 +47,7 @@ LISTING_KEYS = {"input_mapping", "active_constraints"}
 BUILTIN = ("wheelchair", "world", "ee")
 
 
-class _Err(Exception):
+class _Err(SctcError):
     def __init__(self, diag: Diagnostic):
         super().__init__(diag.message)
         self.diag = diag
