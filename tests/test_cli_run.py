@@ -165,7 +165,7 @@ def test_a_start_the_arm_cannot_reach_is_a_message_not_a_traceback(tmp_path):
 def test_the_run_progress_bar_fills_against_the_timeout(capsys, monkeypatch):
     import sys
 
-    from sctc.commands import _live
+    from sctc.cli.episodes import live as _live
 
     monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
     show = _live(width=10)

@@ -11,6 +11,8 @@ from sctc.errors import SctcError
 def test_every_sctc_exception_derives_from_the_root():
     found = []
     for mod in pkgutil.walk_packages(sctc.__path__, "sctc."):
+        if mod.name.endswith("__main__"):  # runs the command line when imported
+            continue
         module = importlib.import_module(mod.name)
         for _, cls in inspect.getmembers(module, inspect.isclass):
             if issubclass(cls, BaseException) and cls.__module__ == module.__name__:

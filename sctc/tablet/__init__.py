@@ -18,7 +18,7 @@ if TYPE_CHECKING:
 
 __all__ = ["ControlLoop", "Tablet", "TabletHandle", "TabletServer", "start_tablet"]
 
-# imported on first use: `sctc --help` registers `sctc tablet` through sctc.tablet.cli, and
+# imported on first use: `sctc --help` lists `sctc tablet` (sctc.cli.cmd_tablet), and
 # the session, loop and server load the simulation, numpy and websockets
 _LAZY = {
     "ControlLoop": "sctc.tablet.loop",

@@ -95,7 +95,7 @@ def test_full_lint_needs_no_simulation():
 
 def test_import_sctc_is_light():
     r = subprocess.run(
-        [sys.executable, "-c", "import sys, sctc, sctc.tablet, sctc.commands; "
+        [sys.executable, "-c", "import sys, sctc, sctc.tablet, sctc.cli, sctc.cli.cmd_run; "
          f"print(sorted(w for w in {sorted(WATCHED | {'asyncio'})!r} if w in sys.modules))"],
         capture_output=True, text=True, timeout=120,
     )  # fmt: skip
@@ -193,3 +193,25 @@ def test_parser_tables_cached_on_disk(tmp_path):
     (tmp_path / "file").write_text("")  # not a folder: no cache, the same result
     r = fmt_check(str(tmp_path / "file" / "sub"))
     assert r.returncode == 0 and r.stderr == "", r.stderr
+
+
+def test_every_registered_command_is_a_light_module_with_its_two_functions():
+    """sctc/cli: one module per command, found through the registry; importing any of them
+    (what `sctc CMD --help` does) loads none of the heavy packages."""
+    probe = (
+        "import importlib, json, sys\n"
+        "from sctc.cli import COMMANDS, build_parser\n"
+        "for name, (mod, _) in COMMANDS.items():\n"
+        "    m = importlib.import_module(mod)\n"
+        "    assert callable(m.add_arguments) and callable(m.run), name\n"
+        "    build_parser(name)\n"
+        f"print(json.dumps(sorted(w for w in {sorted(HEAVY | {'numpy', 'casadi'})!r} "
+        "if w in sys.modules)))\n"
+    )
+    r = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout) == [], r.stdout
+    from sctc.cli import COMMANDS
+
+    names = "compile lint fmt lsp convert tasks objects viz run demo study bench tablet"
+    assert set(COMMANDS) >= set(names.split())

@@ -1,4 +1,4 @@
-"""`sctc tablet`: the simulation and the tablet's web page on a local port."""
+"""``sctc tablet``: the simulation and the tablet's web page on a local port."""
 
 from __future__ import annotations
 
@@ -6,7 +6,21 @@ import sys
 import time
 
 
-def cmd_tablet(args) -> int:
+def add_arguments(c) -> None:
+    c.add_argument("--world", metavar="FILE", help="world file (default: the kitchen)")
+    c.add_argument("--port", type=int, default=8765, help="0 picks a free port")
+    c.add_argument("--host", default="127.0.0.1", help="bind address (default: this machine only)")
+    c.add_argument("--user", default="page",
+                   help="who drives the arm: page (the controlling tab), spacemouse or semg "
+                   "(simulated users), device:spacemouse, device:gamepad")  # fmt: skip
+    c.add_argument("--speed", type=float, default=1.0, help="simulated per wall second; 0: max")
+    c.add_argument("--rate", type=float, default=20.0, help="page updates per second [Hz]")
+    c.add_argument("--seed", type=int, default=0)
+    c.add_argument("--out", metavar="DIR", help="keep each task's log, metrics and events here")
+    c.add_argument("--duration", type=float, metavar="S", help="stop after S simulated seconds")
+
+
+def run(args) -> int:
     from sctc.objects.world import resolve_world_path
     from sctc.tablet import start_tablet
     from sctc.tablet.loop import SWITCH_INTERVAL_S
@@ -41,19 +55,3 @@ def cmd_tablet(args) -> int:
     finally:
         h.close()
     return 0
-
-
-def register(sub) -> None:
-    c = sub.add_parser("tablet", help="the wheelchair's tablet: a live web page on the simulation")
-    c.add_argument("--world", metavar="FILE", help="world file (default: the kitchen)")
-    c.add_argument("--port", type=int, default=8765, help="0 picks a free port")
-    c.add_argument("--host", default="127.0.0.1", help="bind address (default: this machine only)")
-    c.add_argument("--user", default="page",
-                   help="who drives the arm: page (the controlling tab), spacemouse or semg "
-                   "(simulated users), device:spacemouse, device:gamepad")  # fmt: skip
-    c.add_argument("--speed", type=float, default=1.0, help="simulated per wall second; 0: max")
-    c.add_argument("--rate", type=float, default=20.0, help="page updates per second [Hz]")
-    c.add_argument("--seed", type=int, default=0)
-    c.add_argument("--out", metavar="DIR", help="keep each task's log, metrics and events here")
-    c.add_argument("--duration", type=float, metavar="S", help="stop after S simulated seconds")
-    c.set_defaults(fn=cmd_tablet)

@@ -1,0 +1,7 @@
+"""``python -m sctc.cli``: the ``sctc`` command."""
+
+import sys
+
+from sctc.cli import main
+
+sys.exit(main())
