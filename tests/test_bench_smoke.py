@@ -7,7 +7,7 @@ import json
 import subprocess
 import sys
 
-from sctc.bench import format_table
+from sctc.bench.table import format_table
 
 
 def test_bench_quick_frontend_and_skills():
@@ -53,7 +53,7 @@ def test_bench_quick_frontend_and_skills():
 
 
 def test_bench_quick_tablet():
-    from sctc.tablet.bench import tablet_bench
+    from sctc.bench.tablet_loop import tablet_bench
 
     r = tablet_bench(quick=True, clients=2)
     for k in ("alone", "watched", "paced"):
@@ -139,7 +139,7 @@ def test_bench_quick_cli():
 def test_bench_quick_episodes_run_the_compiled_cycle():
     """The headline section: each bundled task's episode with the sEMG user, its real-time
     factor beside a bare mj_step loop of the same model, on the compiled cycle."""
-    from sctc.episode.speed import TASKS, episodes_section, format_lines
+    from sctc.bench.episodes import TASKS, episodes_section, format_lines
 
     sec = episodes_section(quick=True)
     assert set(sec) == set(TASKS)

@@ -6,9 +6,9 @@ import json
 
 import numpy as np
 
-from sctc.bench_runtime import default_world
 from sctc.codegen import compile_skill
 from sctc.frontend import check_file
+from sctc.objects.nominal import default_world
 from sctc.paths import skills_dir
 from sctc.plots import phase_times
 from sctc.report import write_report

@@ -95,8 +95,8 @@ def world_for(skill: ir.Skill) -> tuple[dict, dict[str, str]]:
 def _base_world(skill: ir.Skill) -> dict:
     """Object poses from the first bundled world the skill applies to (its scene), else the
     runtime bench's generic world. Objects held in the hand sit 5 cm below the palm."""
-    from sctc.bench_runtime import default_world
     from sctc.objects import load_db, load_world
+    from sctc.objects.nominal import default_world
     from sctc.paths import models_dir
     from sctc.tasks import bindings
 

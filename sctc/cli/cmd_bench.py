@@ -18,20 +18,17 @@ def add_arguments(c) -> None:
 def run(args) -> int:
     import json
 
-    from sctc.bench import format_table, run_bench
+    from sctc import bench
 
-    sections = (
-        tuple(args.only.split(","))
-        if args.only
-        else ("episodes", "frontend", "skills", "controller", "scenes", "tablet", "cli")
-    )
+    sections = tuple(args.only.split(",")) if args.only else bench.SECTIONS
 
     def progress(msg: str) -> None:
         print(f"bench: {msg}", file=sys.stderr, flush=True)
 
-    result = run_bench(quick=args.quick, sections=sections, progress=progress)
-    if args.json:
-        print(json.dumps(result, indent=2))
-    else:
-        print(format_table(result))
+    try:
+        report = bench.run(sections, quick=args.quick, progress=progress)
+    except ValueError as exc:
+        print(f"sctc bench: error: {exc}", file=sys.stderr)
+        return 2
+    print(json.dumps(report.figures, indent=2) if args.json else report.table())
     return 0

@@ -2,10 +2,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from ir_examples import open_door, open_door_world, pour_water, pour_water_world
 
 from sctc.codegen import compile_skill
 from sctc.runtime import World, bind
-from sctc.runtime.examples import open_door, open_door_world, pour_water, pour_water_world
 
 
 @pytest.fixture(scope="session")

@@ -10,10 +10,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from ir_examples import pour_water_world
 
 from sctc import artifact
 from sctc.runtime import World, bind
-from sctc.runtime.examples import pour_water_world
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -26,7 +26,7 @@ import json, sys
 import numpy as np
 from sctc import artifact
 from sctc.runtime import World, bind
-from sctc.runtime.examples import pour_water_world
+from ir_examples import pour_water_world
 skill = artifact.load(sys.argv[1], use_c=sys.argv[2] == "c")
 w = pour_water_world()
 b = bind(skill, World(w["objects"], w["grasps"], w["wheelchair"]), w["ee"])
@@ -47,6 +47,10 @@ def _run_here(skill) -> list:
 
 
 def _run_elsewhere(path: Path, cwd: Path, mode: str, env: dict) -> list:
+    import os
+
+    here = str(Path(__file__).resolve().parent)  # ir_examples, beside this file
+    env = dict(env, PYTHONPATH=os.pathsep.join(p for p in (here, env.get("PYTHONPATH")) if p))
     r = subprocess.run(
         [sys.executable, "-c", RUN, str(path), mode, json.dumps(TRACE)],
         cwd=cwd,

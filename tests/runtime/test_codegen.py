@@ -5,11 +5,11 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 import pytest
+from ir_examples import listing1_mappings, pour_water_world
 
 from sctc import ir
 from sctc.codegen import LoweringError, compile_skill
 from sctc.runtime import World, bind, se3
-from sctc.runtime.examples import listing1_mappings, pour_water_world
 
 
 def flat(H):
@@ -146,8 +146,9 @@ def test_dense_jacobian_buffer_layout(pour_bound):
 
 def test_numpy_baseline_algorithm1_matches_compiled_mapping(pour):
     """The plain-numpy Algorithm 1 and the CasADi one agree on every phase's mappings."""
+    from ir_examples import pour_water
+
     from sctc.runtime.baseline import Baseline
-    from sctc.runtime.examples import pour_water
 
     ir_skill = pour_water()
     w = pour_water_world()

@@ -6,9 +6,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from sctc.bench_runtime import default_world
 from sctc.codegen import compile_skill
 from sctc.frontend import check_file
+from sctc.objects.nominal import default_world
 from sctc.runtime import World, bind
 
 SKILL = """skill s(grasped: bottle in hand, target: container)

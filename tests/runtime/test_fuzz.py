@@ -6,10 +6,10 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from ir_examples import open_door, open_door_world, pour_water, pour_water_world
 
 from sctc.codegen import compile_skill
 from sctc.runtime import MeasuredState, RuntimeConfig, World, bind, se3
-from sctc.runtime.examples import open_door, open_door_world, pour_water, pour_water_world
 
 SKILLS = {
     "pour": (compile_skill(pour_water()), pour_water_world()),

@@ -20,8 +20,9 @@ def _load(name):
 
 @pytest.mark.parametrize("name", SKILLS)
 def test_library_skill_runs(name):
-    from sctc.bench_runtime import default_world, record_trace
+    from sctc.bench.skill_steps import record_trace
     from sctc.codegen import compile_skill
+    from sctc.objects.nominal import default_world
     from sctc.runtime import World, bind, se3
 
     skill = _load(name)

@@ -180,8 +180,9 @@ def test_infeasible_linear_qp_terminates_quickly():
 
 
 def test_cone_and_cylinder_projection_hold_within_tolerance(door):
+    from ir_examples import open_door_world
+
     from sctc.runtime import World, bind
-    from sctc.runtime.examples import open_door_world
 
     w = open_door_world()
     b = bind(door, World(w["objects"]), w["ee"])
@@ -197,8 +198,9 @@ def test_cone_and_cylinder_projection_hold_within_tolerance(door):
 def test_sequential_mode_runs_a_whole_skill(pour):
     from dataclasses import replace
 
+    from ir_examples import pour_water_world
+
     from sctc.runtime import RuntimeConfig, World, bind
-    from sctc.runtime.examples import pour_water_world
 
     w = pour_water_world()
     cfg = RuntimeConfig()

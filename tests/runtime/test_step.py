@@ -7,11 +7,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from ir_examples import pour_water_world
 
 from sctc import ir
 from sctc.codegen import compile_skill
 from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World, bind
-from sctc.runtime.examples import pour_water_world
 
 sys.path.insert(0, str(Path(__file__).parent))
 from skills import TCP, XYZ, one_phase, pose, z_bound  # noqa: E402

@@ -49,3 +49,7 @@ def controller_bench(n: int = 20000) -> dict[str, dict[str, float]]:
             "mean": float(us.mean()),
         }
     }
+
+
+def controller_section(quick: bool = False) -> dict | None:
+    return controller_bench(2000 if quick else 20000)

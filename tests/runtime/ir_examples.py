@@ -1,4 +1,4 @@
-"""Hand-built IR skills (stand-ins until the parser lands): pour water and open door.
+"""Hand-built IR skills for the runtime tests (no parser in the loop): pour water, open door.
 
 ``pour_water``: the paper's Fig. 1.b. Phases ``lift`` (auto motion up 0.1 m), ``translate``
 (bottle kept upright), ``tilt`` (tilt towards the mug as a ramp of the distance, Fig. 4 left),

@@ -149,3 +149,15 @@ def _liquid_bench(seconds: float, cosim: bool = True) -> dict[str, float]:
     res["reference_step_us"] = ref
     res["slip_m"] = float(np.linalg.norm(rel()[:3, 3] - R0[:3, 3]))
     return res
+
+
+def scenes_section(quick: bool = False, progress=None) -> dict | None:
+    out = {}
+    for name in ("kitchen", "drawer", "door"):
+        if progress:
+            progress(f"scenes.{name}")
+        try:
+            out[name] = scene_bench(name, 1.0 if quick else 10.0)
+        except Exception as exc:  # noqa: BLE001
+            out[name] = {"error": f"{type(exc).__name__}: {exc}"}
+    return out

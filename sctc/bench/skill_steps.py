@@ -1,4 +1,4 @@
-"""Runtime benchmarks for ``sctc bench --json`` (its ``skills.<name>`` entries).
+"""The runtime's step, timed per skill: ``sctc bench``'s ``skills.<name>`` entries.
 
 :func:`bench_skill` measures, for one IR skill: compile time, artifact load time, the
 runtime step (FSM, mapping, projection) and the numpy baseline (the paper's sequential
@@ -22,45 +22,9 @@ import numpy as np
 
 from sctc import artifact, ir
 from sctc.codegen import compile_skill
+from sctc.objects.nominal import default_world
 from sctc.runtime import RuntimeConfig, World, bind
 from sctc.runtime.baseline import Baseline
-
-
-def _grasped_roles(skill: ir.Skill) -> set[str]:
-    found: set[str] = set()
-
-    def walk(x: object) -> None:
-        if isinstance(x, ir.EEFrame) and x.via:
-            found.add(x.via)
-        if hasattr(x, "__dataclass_fields__"):
-            for k in x.__dataclass_fields__:
-                walk(getattr(x, k))
-        elif isinstance(x, tuple):
-            for v in x:
-                walk(v)
-
-    walk(skill.phases)
-    return found
-
-
-def default_world(skill: ir.Skill) -> dict:
-    """A plausible world for any skill: EE at (0.55, 0.10, 0.85) m; each grasped role in
-    the hand 5 cm below the EE; other roles 0.2 m lower, spread along y in front."""
-    ee = np.eye(4)
-    ee[:3, 3] = (0.55, 0.10, 0.85)
-    held = _grasped_roles(skill)
-    objects, grasps = {}, {}
-    free = [r for r in skill.roles if r not in held]
-    for r in skill.roles:
-        T = np.eye(4)
-        if r in held:
-            T[:3, 3] = ee[:3, 3] + (0.0, 0.0, -0.05)
-            grasps[r] = np.linalg.inv(ee) @ T
-        else:
-            i = free.index(r)
-            T[:3, 3] = (0.70, -0.25 + 0.3 * i, 0.75)
-        objects[r] = T
-    return {"ee": ee, "objects": objects, "grasps": grasps, "wheelchair": np.eye(4)}
 
 
 def _distance_goal(g: ir.Guard) -> ir.Distance | None:
@@ -260,22 +224,3 @@ def _hard_violation(
 def bench_skills(skills: Mapping[str, ir.Skill], **kw) -> dict:
     """``{name: bench_skill(skill)}`` for several skills (the ``skills.<name>`` entries)."""
     return {name: bench_skill(s, **kw) for name, s in skills.items()}
-
-
-def main() -> None:  # pragma: no cover - manual use: python -m sctc.bench_runtime
-    import json
-    import sys
-
-    from sctc.runtime.examples import open_door, pour_water
-
-    use_c = "--c" in sys.argv
-    print(
-        json.dumps(
-            bench_skills({"pour_water": pour_water(), "open_door": open_door()}, use_c=use_c),
-            indent=1,
-        )
-    )
-
-
-if __name__ == "__main__":  # pragma: no cover
-    main()
