@@ -26,8 +26,8 @@ from sctc.episode.start import start_at_home
 from sctc.frontend import check_file
 from sctc.objects.db import load_db
 from sctc.objects.world import World, load_world, resolve_world_path
-from sctc.sim import is_grasped
 from sctc.tablet.protocol import DEVICES, Message
+from sctc.tablet.snapshot import SceneView, snapshot
 from sctc.tablet.tasks import TaskEntry, task_entries
 from sctc.tablet.words import phase_words, subject
 
@@ -154,11 +154,7 @@ class Tablet:
         self.rejected = 0
         self.last_input: tuple[tuple[float, ...], bool] = ((0.0, 0.0, 0.0), False)
         self.log: deque[str] = deque(maxlen=8)
-        self.scene_json: bytes = b"{}"  # the 3D view's geometry (GET /api/scene)
-        self.scene_id = 0
-        self._scene_model = None
-        self._scene_bodies: list[int] = []
-        self._lines: dict = {}  # constraint strips in their frames (_constraint_lines)
+        self.scene = SceneView()  # the 3D view: geometry once per model, poses each time
         self.reload_world()
 
     # ------------------------------------------------------------------ world and tasks
@@ -337,7 +333,7 @@ class Tablet:
             self.log.append(self.message)
             return
         self.task_info = info
-        self._lines = {}  # the last task's constraint strips
+        self.scene.new_task()
         self.robot = ep
         self.status, self.message = "running", ""
         self.log.append(f"started {entry.id}")
@@ -418,118 +414,13 @@ class Tablet:
 
     # ------------------------------------------------------------------ what the page shows
     def snapshot(self) -> dict:
-        """The live state (about 1 kB of JSON)."""
-        r = self.robot
-        snap: dict = {
-            "type": "state",
-            "status": self.status,
-            "message": self.message,
-            "task": self.task.id if self.task else None,
-            "device": self.device,
-            "selection": self.selection,
-            "hold": self.hold,
-            "controller": self.controller,
-            "watchers": len(self.clients),
-            "tasks_version": self.tasks_version,
-            "result": self.result,
-            "log": list(self.log),
-            "user": self.user_spec,
-        }
-        if r is None:
-            return snap
-        sim = r.sim
-        st = sim.state()
-        H = st.H_chair
-        snap["t"] = round(r.time, 3)
-        snap["chair"] = [round(float(H[0, 3]), 3), round(float(H[1, 3]), 3),
-                         round(math.degrees(math.atan2(H[1, 0], H[0, 0])), 1)]  # fmt: skip
-        raw, trig = self.last_input
-        snap["channels"] = [round(float(c), 3) for c in raw]  # the user's signals
-        snap["trigger"] = trig
-        ch = list(r.channels) + [0.0] * 3
-        snap["to_skill"] = [round(float(c), 3) for c in ch[:3]]  # zero unless on the arm
-        out = r.out
-        force = float(np.linalg.norm(out.wrench[:3])) if out is not None else 0.0
-        thr = float(r.params.safety_force) if r.params is not None else 0.0
-        snap["safety"] = {"tripped": bool(out.tripped) if out is not None else False,
-                          "force": round(force, 2), "threshold": round(thr, 1)}  # fmt: skip
-        snap["scene"] = self._scene_state(r, sim)
-        frames = sim.frames()
-        objs = {}
-        for inst in self.world.instances if self.world else ():
-            Hi = frames.get(f"{inst.name}.origin")
-            if Hi is not None:
-                objs[inst.name] = _pose_json(Hi) | {"role": "", "held": False}
-        if isinstance(r, Episode):
-            snap["phase"] = r.phase
-            snap["phase_index"] = int(r.phase_index)
-            snap["terminal"] = r.terminal
-            snap["progress"] = round(float(r.crit.progress(sim)), 3)
-            if r.liquid:
-                snap["liquid"] = {k: round(v, 3) for k, v in r.liquid.items()}
-            for role, inst in r.inst_of.items():
-                Hp = r.objects_seen.get(role)
-                held = role in r.held
-                base = objs.get(inst, {})
-                objs[inst] = (_pose_json(Hp) if Hp is not None else base) | {
-                    "role": role, "held": held}  # fmt: skip
-        snap["objects"] = objs
-        needed = {n for t in self.tasks for n in t.needs_in_hand}  # only what the list asks
-        snap["in_hand"] = sorted(
-            n for n in needed
-            if objs.get(n, {}).get("held") or is_grasped(sim.model, sim.data, n)
-        )  # fmt: skip
-        return snap
+        """The live state (about 3 kB of JSON): :func:`sctc.tablet.snapshot.snapshot`."""
+        return snapshot(self)
 
-    # ------------------------------------------------------------------ the 3D view
-    def _scene_state(self, r, sim) -> dict:
-        """The live part of the 3D view: the bodies' poses, the TCP target and the active
-        phase's constraints as line strips [m] (world). The geometry itself (one message per
-        model, ``scene_json``) is served apart, at ``/api/scene``."""
-        import json
-
-        from sctc.sim.visuals import body_poses, scene_message
-
-        if sim.model is not self._scene_model:
-            self.scene_id += 1
-            msg = scene_message(sim.model, self.scene_id)
-            self._scene_bodies = msg["body_ids"]
-            self.scene_json = json.dumps(msg, separators=(",", ":")).encode()
-            self._scene_model = sim.model
-        out: dict = {"id": self.scene_id, "pose": body_poses(sim.data, self._scene_bodies)}
-        if isinstance(r, Episode):
-            H = np.asarray(r.H_tar)
-            out["target"] = np.round(H[:3, :4].T.ravel(), 4).tolist()  # column-major 4x3
-            out["lines"] = _constraint_lines(r, self._lines)
-        return out
-
-
-def _constraint_lines(ep: Episode, cache: dict) -> list[list[list[float]]]:
-    """The shapes of the episode's current phase where they are now, as line strips. Each
-    shape's strips are drawn once in its reference frame (``cache``, by phase and shape)
-    and only moved with that frame here."""
-    if ep.rt is None or ep.frames is None or not 0 <= ep.phase_index < len(ep.skill.phases):
-        return []
-    from types import SimpleNamespace
-
-    from sctc.users.goal import View
-    from sctc.viz.shapes import shape_lines
-
-    view = View(SimpleNamespace(frames=ep.frames, roles=ep.inst_of))
-    out = []
-    for k, sh in enumerate(getattr(ep.skill.phases[ep.phase_index], "shapes", ())):
-        H = view.frame(sh["ref"])
-        if H is None:
-            continue
-        key = (ep.phase_index, k)
-        local = cache.get(key)
-        if local is None:
-            strips = shape_lines(sh, np.eye(4), n=24)
-            local = cache[key] = (np.vstack(strips), np.cumsum([len(x) for x in strips])[:-1])
-        pts, cuts = local
-        world = np.round(pts @ H[:3, :3].T + H[:3, 3], 3)
-        out += [w.tolist() for w in np.split(world, cuts)]
-    return out
+    @property
+    def scene_json(self) -> bytes:
+        """The 3D view's geometry (GET /api/scene), for the robot now."""
+        return self.scene.json
 
 
 def _short(label: str, n: int = 34) -> str:
@@ -544,12 +435,3 @@ def _skill_path(entry: TaskEntry) -> Path:
 
     p = Path(str(entry.spec.skill))
     return p if p.exists() else skills_dir() / p
-
-
-def _pose_json(H: np.ndarray) -> dict:
-    R = H[:3, :3]
-    yaw = math.atan2(R[1, 0], R[0, 0])
-    pitch = math.asin(max(-1.0, min(1.0, -R[2, 0])))
-    roll = math.atan2(R[2, 1], R[2, 2])
-    return {"xyz": [round(float(v), 3) for v in H[:3, 3]],
-            "rpy_deg": [round(math.degrees(a), 1) for a in (roll, pitch, yaw)]}  # fmt: skip
