@@ -138,7 +138,7 @@ def test_arm_reach_is_the_controllers_robot_model():
     sctc.control.dynamics, which imports the simulation): the same numbers."""
     np = pytest.importorskip("numpy")
     pin = pytest.importorskip("pinocchio")
-    from sctc.analyze.geometric import arm_reach
+    from sctc.analyze.reach import arm_reach
     from sctc.control.dynamics import RobotModel
 
     robot = RobotModel()
