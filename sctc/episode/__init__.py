@@ -1,5 +1,6 @@
 """Episodes: a task run end to end in simulation with a user, in shared or manual control."""
 
+from sctc.episode.config import EpisodeConfig
 from sctc.episode.episode import Episode
 from sctc.episode.manual import MODES, ManualConfig, ManualControl
 from sctc.episode.observation import Command, Observation, User
@@ -12,6 +13,7 @@ __all__ = [
     "TASKS",
     "Command",
     "Episode",
+    "EpisodeConfig",
     "EpisodeError",
     "EpisodeResult",
     "ManualConfig",

@@ -13,7 +13,6 @@ import dataclasses
 import logging
 import math
 import time as _time
-from collections.abc import Callable
 from pathlib import Path
 from typing import NamedTuple
 
@@ -27,8 +26,9 @@ from sctc.control.parking import Parking
 from sctc.control.stack import _HAND_IDX
 from sctc.control.whole_body import BaseCommand
 from sctc.diagnostics import has_errors, read_sources, render_text, sort_key
+from sctc.episode.config import EpisodeConfig, episode_config
 from sctc.episode.grasp_sense import GraspSense
-from sctc.episode.manual import MODES, ManualConfig, ManualControl, from_skill
+from sctc.episode.manual import MODES, ManualControl, from_skill
 from sctc.episode.mapping import phase_mapping
 from sctc.episode.observation import Command, Observation, User
 from sctc.episode.outcomes import seen_outcomes
@@ -57,7 +57,7 @@ from sctc.objects.world import World as WorldFile
 from sctc.objects.world import load_world
 from sctc.paths import skills_dir
 from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World, bind
-from sctc.sim import Simulation, SimulationWarning, is_held
+from sctc.sim import SimulationWarning, is_held
 from sctc.sim.build import scene_source
 from sctc.sim.limits import SINGULAR, JointLimitWatch, SingularityWatch
 from sctc.sim.user import KeepOut
@@ -240,22 +240,17 @@ class Episode:
         control: str = "shared",
         seed: int = 0,
         out_dir: str | Path | None = None,
-        max_time_s: float | None = None,
-        video: bool = False,
-        progress: Callable[[dict], None] | None = None,
-        *,
-        world: str | None = None,
-        pose_error: tuple[float, float] = (0.0, 0.0),
-        manual: ManualConfig | None = None,
-        user_rate_hz: float = 100.0,
-        perception_rate_hz: float = 100.0,
-        settle_s: float = 1.0,
-        hook: Callable[[float, Simulation], None] | None = None,
-        vary_seed: int | None = None,
-        native: bool = True,
-        in_hand_rate_hz: float = 10.0,
-        rerun: str | Path | None = None,
+        config: EpisodeConfig | None = None,
+        **options,
     ) -> None:
+        """``config`` (:class:`~sctc.episode.config.EpisodeConfig`) says how the episode
+        runs; ``options`` are its fields, overriding it (``max_time_s=5.0``)."""
+        cfg = self.config = episode_config(config, **options)
+        max_time_s, video, progress = cfg.max_time_s, cfg.video, cfg.progress
+        world, pose_error, manual = cfg.world, cfg.pose_error, cfg.manual
+        user_rate_hz, perception_rate_hz = cfg.user_rate_hz, cfg.perception_rate_hz
+        settle_s, hook, vary_seed, native = cfg.settle_s, cfg.hook, cfg.vary_seed, cfg.native
+        in_hand_rate_hz, rerun = cfg.in_hand_rate_hz, cfg.rerun
         task = resolve_task(task)
         if control not in CONTROLS:
             raise EpisodeError(f"control must be one of {CONTROLS}, got {control!r}")

@@ -5,6 +5,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 from scripted_users import ScriptedUser
 
 from sctc.episode import TASKS, Command, run_episode
@@ -153,3 +154,13 @@ def test_a_rerun_recording_that_rerun_reads(tmp_path):
                  "/world/constraints/0_cone", "/phase", "/input/x1", "/input/trigger",
                  "/wrench/force"):  # fmt: skip
         assert path in out, path
+
+
+def test_the_episode_options_are_one_config():
+    from sctc.episode import EpisodeConfig
+    from sctc.episode.config import EpisodeConfigError, episode_config
+
+    cfg = episode_config(EpisodeConfig(max_time_s=3.0), settle_s=0.5)
+    assert cfg.max_time_s == 3.0 and cfg.settle_s == 0.5
+    with pytest.raises(EpisodeConfigError, match="max_time_s"):
+        episode_config(max_time=3.0)  # a misspelt option names the real ones
