@@ -95,8 +95,11 @@ class GamepadUser:
         if len(axes) <= max(self.map.axes):
             raise DeviceError(f"the gamepad has {len(axes)} axes; pass an AxisMap that fits")
         btn = [js.get_button(i) for i in range(js.get_numbuttons())]
-        return _command(self.map.apply(axes), bool(btn[0]) if btn else False,
-                        bool(btn[1]) if len(btn) > 1 else False)  # fmt: skip
+        return _command(
+            self.map.apply(axes),
+            bool(btn[0]) if btn else False,
+            bool(btn[1]) if len(btn) > 1 else False,
+        )
 
 
 def open_device(name: str):

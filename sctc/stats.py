@@ -61,9 +61,14 @@ def censored_times(records: Sequence[dict], default: float = math.nan) -> np.nda
     return np.array(out, dtype=float)
 
 
-def ratio_interval(a: Sequence[float], b: Sequence[float], stat: str = "median",
-                   n_boot: int = 2000, seed: int = 0,
-                   level: float = 0.95) -> tuple[float, float, float] | None:  # fmt: skip
+def ratio_interval(
+    a: Sequence[float],
+    b: Sequence[float],
+    stat: str = "median",
+    n_boot: int = 2000,
+    seed: int = 0,
+    level: float = 0.95,
+) -> tuple[float, float, float] | None:
     """The ratio stat(a) / stat(b) and its percentile bootstrap interval (trials resampled
     within each condition). None when either side is empty or stat(b) is 0."""
     x, y = _finite(a), _finite(b)

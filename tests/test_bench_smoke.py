@@ -67,12 +67,20 @@ def test_bench_quick_tablet():
 
 def test_bench_quick_controller_and_scenes():
     r = subprocess.run(
-        [sys.executable, "-m", "sctc.cli", "bench", "--quick", "--json", "--only",
-         "controller,scenes"],
+        [
+            sys.executable,
+            "-m",
+            "sctc.cli",
+            "bench",
+            "--quick",
+            "--json",
+            "--only",
+            "controller,scenes",
+        ],
         capture_output=True,
         text=True,
         timeout=900,
-    )  # fmt: skip
+    )
     assert r.returncode == 0, r.stderr
     data = json.loads(r.stdout)
     assert {"p50", "p99"} <= set(data["controller"]["step_us"])
@@ -117,8 +125,7 @@ def test_bench_quick_cli():
     assert cli["runs"] == 2 and cli["skill"] == "pour_water.sct"
     assert isinstance(cli["bytecode_cache"], bool)
     cmds = cli["commands"]
-    targets = {"version": 0.2, "help": 0.2, "fmt_check": 0.5, "lint_no_geometry": 0.5,
-               "lint": 1.5}  # fmt: skip
+    targets = {"version": 0.2, "help": 0.2, "fmt_check": 0.5, "lint_no_geometry": 0.5, "lint": 1.5}
     assert set(cmds) == {"python", *targets}
     assert cmds["python"]["argv"] == "python -c pass" and cmds["python"]["target_s"] is None
     assert cmds["python"]["ratio"] == 1.0
@@ -145,8 +152,15 @@ def test_bench_quick_episodes_run_the_compiled_cycle():
     assert set(sec) == set(TASKS)
     for task, e in sec.items():
         assert "error" not in e, (task, e)
-        for key in ("realtime_factor", "bare_mj_step_us", "bare_realtime_factor",
-                    "share_of_bare", "compiled_share", "sim_time_s", "wall_time_s"):  # fmt: skip
+        for key in (
+            "realtime_factor",
+            "bare_mj_step_us",
+            "bare_realtime_factor",
+            "share_of_bare",
+            "compiled_share",
+            "sim_time_s",
+            "wall_time_s",
+        ):
             assert e[key] is not None and e[key] > 0, (task, key, e)
         assert e["cycle"] == "compiled", (task, e)
         assert e["compiled_share"] > 0.5, (task, e)

@@ -112,16 +112,38 @@ def test_any_skill_runs_in_a_world_with_its_roles_bound_by_class(tmp_path):
     assert f"{skill}:4:23: error: parameter `cup` (a `container`) could be any of" in r.stderr
     assert "--bind cup=thermos" in r.stderr  # the thermos and the mug both are containers
     out = tmp_path / "run"
-    r = _sctc("run", str(skill), "--world", "kitchen", "--bind", "cup=mug",
-              "--user", f"replay:{inputs}", "--out", str(out))  # fmt: skip
+    r = _sctc(
+        "run",
+        str(skill),
+        "--world",
+        "kitchen",
+        "--bind",
+        "cup=mug",
+        "--user",
+        f"replay:{inputs}",
+        "--out",
+        str(out),
+    )
     assert r.returncode == 0, r.stderr
     m = json.loads((out / "metrics.json").read_text())
     assert m["task"] == "reach_container" and m["success"] and m["reason"] == "success"
     assert 3.0 <= m["completion_time_s"] <= 3.4  # the press, not a timeout
     # the generic simulated user pursues the new skill's own goal: no task-specific code
     out = tmp_path / "semg"
-    r = _sctc("run", str(skill), "--world", "kitchen", "--bind", "cup=mug", "--user", "semg",
-              "--seed", "0", "--out", str(out))  # fmt: skip
+    r = _sctc(
+        "run",
+        str(skill),
+        "--world",
+        "kitchen",
+        "--bind",
+        "cup=mug",
+        "--user",
+        "semg",
+        "--seed",
+        "0",
+        "--out",
+        str(out),
+    )
     assert r.returncode == 0, r.stderr
     m = json.loads((out / "metrics.json").read_text())
     assert m["success"] and m["reason"] == "success" and m["safety_trips"] == 0
@@ -141,8 +163,16 @@ def test_a_user_class_from_objects_dir_reaches_the_run(tmp_path):
     assert r.returncode == 1 and "unknown class `beaker`" in r.stderr
     r = _sctc("lint", "--fast", "--objects", str(objects), str(skill))
     assert r.returncode == 0, r.stderr
-    r = _sctc("run", str(skill), "--objects", str(objects), "--world", str(world),
-              "--user", "replay:/nonexistent.csv")  # fmt: skip
+    r = _sctc(
+        "run",
+        str(skill),
+        "--objects",
+        str(objects),
+        "--world",
+        str(world),
+        "--user",
+        "replay:/nonexistent.csv",
+    )
     assert r.returncode == 1 and "nonexistent.csv" in r.stderr, r.stderr  # it got that far
 
 
@@ -156,8 +186,18 @@ def test_a_start_the_arm_cannot_reach_is_a_message_not_a_traceback(tmp_path):
         "  doorway: {class: doorway, xyz: [2.5, -0.38, 0]}\n"
         "start: {before: door, back: 20 cm}\n"
     )
-    r = _sctc("run", str(skills_dir() / "open_door.sct"), "--world", str(world), "--user",
-              "semg", "--max-time", "1", "--out", str(tmp_path / "run"))  # fmt: skip
+    r = _sctc(
+        "run",
+        str(skills_dir() / "open_door.sct"),
+        "--world",
+        str(world),
+        "--user",
+        "semg",
+        "--max-time",
+        "1",
+        "--out",
+        str(tmp_path / "run"),
+    )
     assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr
     assert "no arm posture reaches the start pose before 'door'" in r.stderr
 

@@ -14,13 +14,48 @@ MAX_BYTES = 1 << 20
 # documentation images allowed to exceed MAX_BYTES, by path relative to the root (none yet)
 LARGE_ALLOWED: frozenset[str] = frozenset()
 BANNED_SUFFIXES = (
-    ".whl", ".egg", ".zip", ".tar", ".gz", ".tgz", ".bz2", ".xz", ".zst", ".7z", ".rar",
-    ".so", ".dylib", ".dll", ".pyd", ".a", ".o", ".exe", ".jar", ".npz", ".pkl",
-)  # fmt: skip
-MAGIC = {b"\x7fELF": "ELF binary", b"PK\x03\x04": "zip archive", b"\x1f\x8b": "gzip archive",
-         b"MZ": "Windows binary", b"\xcf\xfa\xed\xfe": "Mach-O binary"}  # fmt: skip
-SKIP_DIRS = {".git", ".venv", "runs", "out", "build", "dist", "__pycache__", ".pytest_cache",
-             ".ruff_cache", ".hypothesis", "node_modules"}  # fmt: skip
+    ".whl",
+    ".egg",
+    ".zip",
+    ".tar",
+    ".gz",
+    ".tgz",
+    ".bz2",
+    ".xz",
+    ".zst",
+    ".7z",
+    ".rar",
+    ".so",
+    ".dylib",
+    ".dll",
+    ".pyd",
+    ".a",
+    ".o",
+    ".exe",
+    ".jar",
+    ".npz",
+    ".pkl",
+)
+MAGIC = {
+    b"\x7fELF": "ELF binary",
+    b"PK\x03\x04": "zip archive",
+    b"\x1f\x8b": "gzip archive",
+    b"MZ": "Windows binary",
+    b"\xcf\xfa\xed\xfe": "Mach-O binary",
+}
+SKIP_DIRS = {
+    ".git",
+    ".venv",
+    "runs",
+    "out",
+    "build",
+    "dist",
+    "__pycache__",
+    ".pytest_cache",
+    ".ruff_cache",
+    ".hypothesis",
+    "node_modules",
+}
 
 
 def tracked_files() -> list[str]:
@@ -82,8 +117,17 @@ PROCESS_TALK = re.compile(
     r"|\bCEO\b|\bstop\s+\d+\b",
     re.IGNORECASE,
 )
-PRODUCT = ("sctc/", "docs/", "models/", "skills/", "grammar/", "tests/", "README.md",
-           "pyproject.toml", ".ci/")  # fmt: skip
+PRODUCT = (
+    "sctc/",
+    "docs/",
+    "models/",
+    "skills/",
+    "grammar/",
+    "tests/",
+    "README.md",
+    "pyproject.toml",
+    ".ci/",
+)
 
 
 def test_the_product_does_not_talk_about_how_it_was_made():

@@ -34,8 +34,9 @@ def _bare_step_s(model: mujoco.MjModel, states: list[mujoco.MjData]) -> float:
     return total / max(n, 1)
 
 
-def episode_speed(task: str, seed: int = 1, max_time_s: float | None = None,
-                  native: bool = True) -> dict:  # fmt: skip
+def episode_speed(
+    task: str, seed: int = 1, max_time_s: float | None = None, native: bool = True
+) -> dict:
     """One episode of ``task`` with the sEMG user (``seed``): its speed and outcome."""
     from sctc.episode.episode import Episode
     from sctc.users import make_user
@@ -50,8 +51,9 @@ def episode_speed(task: str, seed: int = 1, max_time_s: float | None = None,
             mujoco.mj_copyData(d, sim.model, sim.data)
             states.append(d)
 
-    ep = Episode(task, make_user("semg", seed), seed=seed, max_time_s=max_time_s, hook=sample,
-                 native=native)  # fmt: skip
+    ep = Episode(
+        task, make_user("semg", seed), seed=seed, max_time_s=max_time_s, hook=sample, native=native
+    )
     while ep.advance():
         pass
     res = ep.finish()
@@ -76,8 +78,9 @@ def episode_speed(task: str, seed: int = 1, max_time_s: float | None = None,
     }
 
 
-def episodes_section(quick: bool = False, progress: Callable[[str], None] | None = None,
-                     seed: int = 1) -> dict:  # fmt: skip
+def episodes_section(
+    quick: bool = False, progress: Callable[[str], None] | None = None, seed: int = 1
+) -> dict:
     """Every bundled task's episode (``quick``: its first 5 simulated seconds; the door's
     first 1.5 s line the chair up, in Python)."""
     out = {}

@@ -43,8 +43,9 @@ def _clients(url: str, n: int, stop: threading.Event, counts: list) -> list[thre
     return ths
 
 
-def _window(world: str, skill: str, sim_s: float, n_clients: int, speed: float,
-            rate_hz: float) -> dict:  # fmt: skip
+def _window(
+    world: str, skill: str, sim_s: float, n_clients: int, speed: float, rate_hz: float
+) -> dict:
     from sctc.tablet import start_tablet
 
     h = start_tablet(world, port=0, user="spacemouse", speed=speed, rate_hz=rate_hz)
@@ -77,7 +78,7 @@ def _window(world: str, skill: str, sim_s: float, n_clients: int, speed: float,
             "cycle_us": {
                 "p50": round(float(np.percentile(us, 50)), 1),
                 "p99": round(float(np.percentile(us, 99)), 1),
-            },  # fmt: skip
+            },
             "publish_us_p50": h.loop.stats()["publish_us_p50"],
             "late_chunks": h.loop.late_chunks - late0,
         }

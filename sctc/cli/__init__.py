@@ -73,9 +73,12 @@ def main(argv: list[str] | None = None) -> int:
         if args.command not in OPTIONAL_COMMANDS:
             raise
         # a broken install: the command that needs the missing piece says so
-        print(f"sctc {args.command}: unavailable: {e}; a Python package or a system library "
-              "is missing (`bash .ci/setup` in a checkout installs both, or reinstall sctc "
-              "with pip)", file=sys.stderr)  # fmt: skip
+        print(
+            f"sctc {args.command}: unavailable: {e}; a Python package or a system library "
+            "is missing (`bash .ci/setup` in a checkout installs both, or reinstall sctc "
+            "with pip)",
+            file=sys.stderr,
+        )
         return 1
     except KeyboardInterrupt:
         return 130

@@ -30,13 +30,22 @@ def add_arguments(c) -> None:
     c.add_argument("--control", choices=("shared", "manual"), default="shared")
     c.add_argument("--seed", type=int, default=0)
     c.add_argument("--viewer", action="store_true", help="open MuJoCo's interactive viewer")
-    c.add_argument("--video", nargs="?", const=True, default=False, metavar="FILE.mp4",
-                   help="record an H.264 MP4 at real time (default OUT/video.mp4; needs "
-                   "MUJOCO_GL=egl and pip install 'sctc[video]')")  # fmt: skip
-    c.add_argument("--rerun", metavar="FILE.rrd",
-                   help="record the run for rerun: meshes and poses, the end-effector "
-                   "poses, the constraints, the phase, inputs and wrenches (pip install "
-                   "'sctc[rerun]')")  # fmt: skip
+    c.add_argument(
+        "--video",
+        nargs="?",
+        const=True,
+        default=False,
+        metavar="FILE.mp4",
+        help="record an H.264 MP4 at real time (default OUT/video.mp4; needs "
+        "MUJOCO_GL=egl and pip install 'sctc[video]')",
+    )
+    c.add_argument(
+        "--rerun",
+        metavar="FILE.rrd",
+        help="record the run for rerun: meshes and poses, the end-effector "
+        "poses, the constraints, the phase, inputs and wrenches (pip install "
+        "'sctc[rerun]')",
+    )
     c.add_argument("--out", metavar="DIR", help="where to write the log, metrics and report")
     c.add_argument("--max-time", type=float, metavar="S", help="simulated time limit [s]")
     add_pose_error(c, "perception error on every object pose")

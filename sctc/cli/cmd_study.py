@@ -7,9 +7,12 @@ from sctc.cli.episodes import add_pose_error, pose_error
 
 def add_arguments(c) -> None:
     c.add_argument("--trials", type=int, default=3)
-    c.add_argument("--profiles", default="spacemouse",
-                   help="comma-separated: spacemouse,semg (PROFILE@novice, @regular or "
-                   "@expert: the user's experience)")  # fmt: skip
+    c.add_argument(
+        "--profiles",
+        default="spacemouse",
+        help="comma-separated: spacemouse,semg (PROFILE@novice, @regular or "
+        "@expert: the user's experience)",
+    )
     c.add_argument("--tasks", help="comma-separated (default: the paper's three)")
     c.add_argument("--controls", default="shared,manual")
     c.add_argument("--workers", type=int, default=2)
@@ -20,18 +23,30 @@ def add_arguments(c) -> None:
     c.add_argument(
         "--vary", action="store_true", help="move each task's objects in its ranges, per seed"
     )
-    c.add_argument("--backend", choices=("local", "ray"), default="local",
-                   help="where trials run: local processes, or Ray tasks (pip install "
-                   "'sctc[ray]')")  # fmt: skip
-    c.add_argument("--address", metavar="ADDR",
-                   help="the Ray cluster to run on (auto, or ray://HEAD:10001); default: a "
-                   "local Ray of --workers CPUs")  # fmt: skip
-    c.add_argument("--results", metavar="FILE.jsonl",
-                   help="append each trial's record here as it finishes; a rerun skips the "
-                   "trials the file holds (resume)")  # fmt: skip
+    c.add_argument(
+        "--backend",
+        choices=("local", "ray"),
+        default="local",
+        help="where trials run: local processes, or Ray tasks (pip install 'sctc[ray]')",
+    )
+    c.add_argument(
+        "--address",
+        metavar="ADDR",
+        help="the Ray cluster to run on (auto, or ray://HEAD:10001); default: a "
+        "local Ray of --workers CPUs",
+    )
+    c.add_argument(
+        "--results",
+        metavar="FILE.jsonl",
+        help="append each trial's record here as it finishes; a rerun skips the "
+        "trials the file holds (resume)",
+    )
     c.add_argument("--shard", metavar="K/N", help="run only the K-th of N interleaved shards")
-    c.add_argument("--report", metavar="DIR",
-                   help="write an HTML report with plots and the paper's Table I here")  # fmt: skip
+    c.add_argument(
+        "--report",
+        metavar="DIR",
+        help="write an HTML report with plots and the paper's Table I here",
+    )
     c.add_argument("--json", action="store_true")
 
 

@@ -168,8 +168,16 @@ def run_task(
             vary_seed=seed if vary else None,
             rerun=rerun,
         )
-    except (EpisodeError, StartError, ValueError, ImportError, OSError, KeyError,
-            VideoError, RerunError) as exc:  # fmt: skip
+    except (
+        EpisodeError,
+        StartError,
+        ValueError,
+        ImportError,
+        OSError,
+        KeyError,
+        VideoError,
+        RerunError,
+    ) as exc:
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
         print(f"\nsctc run: {msg}", file=sys.stderr)
         return 1

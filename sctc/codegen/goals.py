@@ -44,26 +44,45 @@ def frame_json(f) -> dict | None:
     if isinstance(f, ir.OffsetFrame):
         return {"kind": "offset", "base": frame_json(f.base), "offset": _pose(f.offset)}
     if isinstance(f, ir.FacingFrame):
-        return {"kind": "facing", "body": frame_json(f.body), "toward": frame_json(f.toward),
-                "up": frame_json(f.up), "origin": frame_json(f.origin)}  # fmt: skip
+        return {
+            "kind": "facing",
+            "body": frame_json(f.body),
+            "toward": frame_json(f.toward),
+            "up": frame_json(f.up),
+            "origin": frame_json(f.origin),
+        }
     return {"kind": "unknown"}
 
 
 def expr_json(e) -> dict:
     if isinstance(e, ir.Distance):
-        return {"kind": "distance", "a": frame_json(e.a), "b": frame_json(e.b),
-                "dofs": list(e.dofs), "weights": list(e.weights),
-                "in": frame_json(e.frame)}  # fmt: skip
+        return {
+            "kind": "distance",
+            "a": frame_json(e.a),
+            "b": frame_json(e.b),
+            "dofs": list(e.dofs),
+            "weights": list(e.weights),
+            "in": frame_json(e.frame),
+        }
     if isinstance(e, ir.AxisAngle):
-        return {"kind": "angle", "a": frame_json(e.a), "axis_a": e.axis_a,
-                "b": frame_json(e.b), "axis_b": e.axis_b}  # fmt: skip
+        return {
+            "kind": "angle",
+            "a": frame_json(e.a),
+            "axis_a": e.axis_a,
+            "b": frame_json(e.b),
+            "axis_b": e.axis_b,
+        }
     if isinstance(e, ir.TimeInPhase):
         return {"kind": "time"}
     if isinstance(e, ir.Force) and e.direction is None:
         return {"kind": "force"}
     if isinstance(e, ir.Dof):
-        return {"kind": "dof", "subject": frame_json(e.subject), "dof": e.dof,
-                "ref": frame_json(e.ref)}  # fmt: skip
+        return {
+            "kind": "dof",
+            "subject": frame_json(e.subject),
+            "dof": e.dof,
+            "ref": frame_json(e.ref),
+        }
     return {"kind": "opaque"}
 
 
@@ -142,6 +161,12 @@ def phase_shapes(p: ir.Phase) -> tuple[dict, ...]:
     out = []
     for c in p.constraints:
         if isinstance(c, ir.Manifold):
-            out.append({"kind": c.kind, "name": c.name, "ref": frame_json(c.ref),
-                        "params": {k: _plain(v) for k, v in c.params}})  # fmt: skip
+            out.append(
+                {
+                    "kind": c.kind,
+                    "name": c.name,
+                    "ref": frame_json(c.ref),
+                    "params": {k: _plain(v) for k, v in c.params},
+                }
+            )
     return tuple(out)

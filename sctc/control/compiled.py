@@ -29,9 +29,26 @@ N_BASE, N_ARM, N_HAND = 3, 7, 15
 # index layout of the packed inputs
 LIM = ("v_lin", "a_lin", "v_ang", "a_ang", "gain")
 WB = (
-    "lo_x", "lo_y", "lo_z", "hi_x", "hi_y", "hi_z", "enabled", "hold", "heading", "px", "py",
-    "prev_v", "prev_w", "gain", "heading_gain", "v_max", "w_max", "a_max", "wa_max",
-)  # fmt: skip
+    "lo_x",
+    "lo_y",
+    "lo_z",
+    "hi_x",
+    "hi_y",
+    "hi_z",
+    "enabled",
+    "hold",
+    "heading",
+    "px",
+    "py",
+    "prev_v",
+    "prev_w",
+    "gain",
+    "heading_gain",
+    "v_max",
+    "w_max",
+    "a_max",
+    "wa_max",
+)
 
 
 def _log3(R: ca.SX) -> ca.SX:
@@ -155,10 +172,25 @@ def build_law(
         "sctc_law",
         [Ht, Jt, vfull, IPt, ipv, HTt, gains, qfull, qn, gfull, lim, HCt, wb, hand, hand_lim],
         [ca.densify(x) for x in (tau, H_d.T, ca.vertcat(vl, wr), base, htau, F)],
-        ["Ht", "Jt", "v", "IPt", "ipv", "HTt", "gains", "q", "qn", "g", "lim", "HCt", "wb",
-         "hand", "hand_lim"],
+        [
+            "Ht",
+            "Jt",
+            "v",
+            "IPt",
+            "ipv",
+            "HTt",
+            "gains",
+            "q",
+            "qn",
+            "g",
+            "lim",
+            "HCt",
+            "wb",
+            "hand",
+            "hand_lim",
+        ],
         ["tau", "IPt_next", "ipv_next", "base", "hand_tau", "F"],
-    )  # fmt: skip
+    )
 
 
 def build_observer(

@@ -426,13 +426,25 @@ class Episode:
             mapping = self.manual_ctl.mapping(state.H_chair)
             H_obs = self.manual_ctl.H.copy()
         exits = self.rt.skill.phases[self.rt.phase_index].exits if self.rt is not None else ()
-        return Observation(self.time, self.phase, self.phase_names, self.terminal, self.frames,
-                           self.liquid, H_obs, mapping,
-                           bool(self.out is not None and self.out.tripped), self.task.name,
-                           self.control, exits, self.inst_of,
-                           seen_outcomes(self.crit, self.sim, self.liquid, self.frames),
-                           self._held_seen, self._hand_closed(),
-                           self.skill if self.control == "manual" else None)  # fmt: skip
+        return Observation(
+            self.time,
+            self.phase,
+            self.phase_names,
+            self.terminal,
+            self.frames,
+            self.liquid,
+            H_obs,
+            mapping,
+            bool(self.out is not None and self.out.tripped),
+            self.task.name,
+            self.control,
+            exits,
+            self.inst_of,
+            seen_outcomes(self.crit, self.sim, self.liquid, self.frames),
+            self._held_seen,
+            self._hand_closed(),
+            self.skill if self.control == "manual" else None,
+        )
 
     def _hand_closed(self) -> bool:
         """Whether the fingers are closed, as the user sees the hand."""
@@ -481,9 +493,12 @@ class Episode:
     def _tick(self, k: int) -> bool:
         """Python has work at cycle ``k``: the user's command, perception, the log, the
         progress report."""
-        return (k % self._user_every == 0 or k % self._perc_every == 0
-                or k % self._log_every == 0
-                or (self.progress_cb is not None and k % self._prog_every == 0))  # fmt: skip
+        return (
+            k % self._user_every == 0
+            or k % self._perc_every == 0
+            or k % self._log_every == 0
+            or (self.progress_cb is not None and k % self._prog_every == 0)
+        )
 
     def _chunk(self, n: int) -> int:
         """How many of the next ``n`` cycles may run compiled: none that is a tick, past the
@@ -522,10 +537,17 @@ class Episode:
         rt.drive_arrived(cmd.arrived)
 
     def _native_ok(self) -> bool:
-        return (self._nrt is not None and not self.finished and self.drive is None
-                and not self.hold and not self._base.active and self.renderer is None
-                and self.rerun is None
-                and self.params is not None and self._nrt.ready(self.params))  # fmt: skip
+        return (
+            self._nrt is not None
+            and not self.finished
+            and self.drive is None
+            and not self.hold
+            and not self._base.active
+            and self.renderer is None
+            and self.rerun is None
+            and self.params is not None
+            and self._nrt.ready(self.params)
+        )
 
     def _native_chunk(self, n: int) -> None:
         """Cycles ``k .. k+n-1`` (none of them a tick) in C++; a cycle handed back to Python
@@ -683,8 +705,9 @@ class Episode:
             dH = state.H_chair @ np.linalg.inv(self._H_chair_last)
             self._H_chair_last = state.H_chair
             mc.ride(dH)  # the arm's target rides with the chair
-            self.H_tar = mc.step(ch, bool(cmd.switch_mode) and not self.hold, t,
-                                 state.H_chair, self.dt)  # fmt: skip
+            self.H_tar = mc.step(
+                ch, bool(cmd.switch_mode) and not self.hold, t, state.H_chair, self.dt
+            )
             if mc.switches != mode0:
                 rec.event(t, "mode_switch", f"manual:{mc.mode}", "")
             params = mc.params()
@@ -793,12 +816,33 @@ class Episode:
             lq = self.liquid["in_target"] if self.liquid else float("nan")
             u4 = (*ch[:3], *(0.0,) * (3 - len(ch[:3])), float(trigger))
             mi = self.manual_ctl.mode_index if self.manual_ctl else -1
-            self.rec.row(t, self.phase_index, u4, self.H_tar, out.H_cmd, out.H_tcp,
-                         state.H_chair, out.wrench, mi, lq, bool(cmd.switch_mode))  # fmt: skip
+            self.rec.row(
+                t,
+                self.phase_index,
+                u4,
+                self.H_tar,
+                out.H_cmd,
+                out.H_tcp,
+                state.H_chair,
+                out.wrench,
+                mi,
+                lq,
+                bool(cmd.switch_mode),
+            )
             if self.rerun is not None:
-                self.rerun.log(t, self.phase, self.phase_index if self.rt is not None else -1,
-                               ch, trigger, self.H_tar, out.H_cmd, out.H_tcp, out.wrench,
-                               self.frames, self.inst_of)  # fmt: skip
+                self.rerun.log(
+                    t,
+                    self.phase,
+                    self.phase_index if self.rt is not None else -1,
+                    ch,
+                    trigger,
+                    self.H_tar,
+                    out.H_cmd,
+                    out.H_tcp,
+                    out.wrench,
+                    self.frames,
+                    self.inst_of,
+                )
         sim = self.sim
         if k % self._perc_every == 0:
             self._hold_weight()
@@ -832,7 +876,7 @@ class Episode:
                     "progress": crit.progress(sim),
                     "realtime": self.realtime_factor,
                     "timeout": self.timeout,
-                }  # fmt: skip
+                }
             )
 
     def _sensed_grasp(self, state) -> dict[str, bool]:
@@ -841,8 +885,14 @@ class Episode:
         if p is not None:
             h = p.hand
             closing = h.configuration not in ("open", "ready", "keep")
-            gs.update(self.time, state.q[_HAND_IDX], state.v[_HAND_IDX],
-                      self.stack._hand_now, h.grasp, closing)  # fmt: skip
+            gs.update(
+                self.time,
+                state.q[_HAND_IDX],
+                state.v[_HAND_IDX],
+                self.stack._hand_now,
+                h.grasp,
+                closing,
+            )
         return gs.grasped(self.roles)
 
     def _hold_weight(self) -> None:
@@ -928,8 +978,9 @@ class Episode:
         if self.offsets:
             metrics["placement_offsets"] = [o.as_dict() for o in self.offsets]
         if self.control == "shared":
-            metrics["phases_visited"] = list(dict.fromkeys(
-                e["phase"] for e in rec.events if e["kind"] == "phase_entered"))  # fmt: skip
+            metrics["phases_visited"] = list(
+                dict.fromkeys(e["phase"] for e in rec.events if e["kind"] == "phase_entered")
+            )
         if task.liquid:
             lq = crit.measure(sim)  # type: ignore[attr-defined]
             metrics["liquid_in_target_fraction"] = round(lq["in_target"], 4)

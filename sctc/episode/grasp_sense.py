@@ -23,9 +23,14 @@ _MID = np.array([HAND_ACTUATED.index(f"{f}_mid") for f in FINGERS])
 class GraspSense:
     """``update(t, q, targets, grasp_role)`` each perception tick; ``grasped(roles)``."""
 
-    def __init__(self, min_flex: float = 0.5, min_deficit: float = 0.12,
-                 settle_s: float = 0.1, max_speed: float = 0.3,
-                 held: str | None = None) -> None:  # fmt: skip
+    def __init__(
+        self,
+        min_flex: float = 0.5,
+        min_deficit: float = 0.12,
+        settle_s: float = 0.1,
+        max_speed: float = 0.3,
+        held: str | None = None,
+    ) -> None:
         self.min_flex, self.min_deficit, self.settle_s = min_flex, min_deficit, settle_s
         self.max_speed = max_speed  # [rad/s] a blocked finger's flexion speed at most
         self.role = held  # what the hand was told to hold
@@ -40,8 +45,15 @@ class GraspSense:
         still = np.abs(qd[_PROX] + qd[_MID]) < self.max_speed
         return (want > self.min_flex) & (want - got > self.min_deficit) & still
 
-    def update(self, t: float, q: np.ndarray, qd: np.ndarray, targets: np.ndarray,
-               grasp_role: str | None, closing: bool) -> None:  # fmt: skip
+    def update(
+        self,
+        t: float,
+        q: np.ndarray,
+        qd: np.ndarray,
+        targets: np.ndarray,
+        grasp_role: str | None,
+        closing: bool,
+    ) -> None:
         """``q``, ``targets``: the actuated hand joints [rad] (``HAND_ACTUATED`` order);
         ``grasp_role``: the role the hand command grasps (None: none named); ``closing``:
         the command closes the fingers at all."""

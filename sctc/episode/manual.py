@@ -50,8 +50,12 @@ def from_skill(skill, safety_force: float | None = None) -> ManualConfig:
             opened = cfg
     if safety_force is None:
         safety_force = float((phases[0].controller or {}).get("safety_force", 40.0))
-    return ManualConfig(hand_close=close or "power", hand_open=opened or "open",
-                        hand_stiffness=stiffness, safety_force=safety_force)  # fmt: skip
+    return ManualConfig(
+        hand_close=close or "power",
+        hand_open=opened or "open",
+        hand_stiffness=stiffness,
+        safety_force=safety_force,
+    )
 
 
 class ManualControl:
@@ -85,8 +89,9 @@ class ManualControl:
         p = self._params.get(self.closed)
         if p is None:
             cfg = self.cfg
-            hand = HandCommand(cfg.hand_close if self.closed else cfg.hand_open,
-                               stiffness=cfg.hand_stiffness)  # fmt: skip
+            hand = HandCommand(
+                cfg.hand_close if self.closed else cfg.hand_open, stiffness=cfg.hand_stiffness
+            )
             p = ControllerParams(hand=hand, safety_force=cfg.safety_force)
             self._params[self.closed] = p
         return p

@@ -227,8 +227,9 @@ class Outcomes:
         return [o.value(sim) for o in self.items]
 
 
-def seen_outcomes(crit, sim: Simulation, liquid: dict | None = None,
-                  frames: dict[str, np.ndarray] | None = None) -> tuple[dict, ...]:  # fmt: skip
+def seen_outcomes(
+    crit, sim: Simulation, liquid: dict | None = None, frames: dict[str, np.ndarray] | None = None
+) -> tuple[dict, ...]:
     """The declared outcomes as a person in the scene sees them (for the simulated user):
     how far each is, its goal, whether it has held, and which way it is reached.
     ``frames``: the scene's frames now (``sim.frames()``, read if not given)."""
@@ -242,19 +243,41 @@ def seen_outcomes(crit, sim: Simulation, liquid: dict | None = None,
             m, d = sim.model, sim.data
             j = m.joint(o.joint).id
             kind = "hinge" if m.jnt_type[j] == 3 else "slide"
-            out.append({"kind": "joint", "value": o.value(sim), "goal": o.at_least, "done": h,
-                        "type": kind, "axis": d.xaxis[j].tolist(),
-                        "anchor": d.xanchor[j].tolist(),
-                        "direction": d.xaxis[j].tolist()})  # fmt: skip
+            out.append(
+                {
+                    "kind": "joint",
+                    "value": o.value(sim),
+                    "goal": o.at_least,
+                    "done": h,
+                    "type": kind,
+                    "axis": d.xaxis[j].tolist(),
+                    "anchor": d.xanchor[j].tolist(),
+                    "direction": d.xaxis[j].tolist(),
+                }
+            )
         elif isinstance(o, OffsetPast):
             f = frames if frames is not None else sim.frames()
-            out.append({"kind": "offset", "value": o.value_in(f), "goal": o.at_least,
-                        "done": h, "direction": f[o.ref][:3, AXES[o.axis]].tolist()})  # fmt: skip
+            out.append(
+                {
+                    "kind": "offset",
+                    "value": o.value_in(f),
+                    "goal": o.at_least,
+                    "done": h,
+                    "direction": f[o.ref][:3, AXES[o.axis]].tolist(),
+                }
+            )
         elif isinstance(o, LiquidIn):
             v = (liquid or {}).get("in_target")
             sp = (liquid or {}).get("spilled")
-            out.append({"kind": "liquid", "value": float(v) if v is not None else 0.0,
-                        "goal": o.fraction, "done": h, "source": o.source.instance,
-                        "target": o.target.instance,
-                        "spilled": float(sp) if sp is not None else 0.0})  # fmt: skip
+            out.append(
+                {
+                    "kind": "liquid",
+                    "value": float(v) if v is not None else 0.0,
+                    "goal": o.fraction,
+                    "done": h,
+                    "source": o.source.instance,
+                    "target": o.target.instance,
+                    "spilled": float(sp) if sp is not None else 0.0,
+                }
+            )
     return tuple(out)

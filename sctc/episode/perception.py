@@ -15,8 +15,14 @@ from sctc.objects.db import ObjectDB
 def pose_matrix(p: Pose) -> np.ndarray:
     """4x4 of a database offset: translation [m], R = Rz(yaw) Ry(pitch) Rx(roll) [rad]."""
     r, pi, y = p.rpy
-    cr, sr, cp, sp, cy, sy = (math.cos(r), math.sin(r), math.cos(pi), math.sin(pi),
-                              math.cos(y), math.sin(y))  # fmt: skip
+    cr, sr, cp, sp, cy, sy = (
+        math.cos(r),
+        math.sin(r),
+        math.cos(pi),
+        math.sin(pi),
+        math.cos(y),
+        math.sin(y),
+    )
     H = np.eye(4)
     H[:3, :3] = [
         [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
@@ -110,8 +116,14 @@ class InHand:
     drawn from ``seed`` independently of the scene's pose errors), applied in the object's
     frame. A slipping object is seen where it was at the last sample."""
 
-    def __init__(self, roles: tuple[str, ...], position_m: float = 0.0,
-                 angle_rad: float = 0.0, seed: int = 0, rate_hz: float = 10.0) -> None:  # fmt: skip
+    def __init__(
+        self,
+        roles: tuple[str, ...],
+        position_m: float = 0.0,
+        angle_rad: float = 0.0,
+        seed: int = 0,
+        rate_hz: float = 10.0,
+    ) -> None:
         self.rate_hz = float(rate_hz)
         self.errors = (
             pose_errors(roles, position_m, angle_rad, seed + 104729)
@@ -125,6 +137,8 @@ class InHand:
         """The estimate at time ``t`` [s] given the true in-hand poses ``true``."""
         if t - self._t >= 1.0 / self.rate_hz - 1e-9 or set(true) != set(self._last):
             self._t = t
-            self._last = {r: (G @ self.errors[r] if r in self.errors else np.array(G))
-                          for r, G in true.items()}  # fmt: skip
+            self._last = {
+                r: (G @ self.errors[r] if r in self.errors else np.array(G))
+                for r, G in true.items()
+            }
         return self._last

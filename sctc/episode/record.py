@@ -9,9 +9,21 @@ from pathlib import Path
 import numpy as np
 
 LOG_COLUMNS: tuple[str, ...] = (
-    "t", "phase_index", "user", "target_pos", "target_rpy", "ipol_pos", "ipol_rpy",
-    "meas_pos", "meas_rpy", "base", "wrench", "mode", "liquid_in_target", "switch_mode",
-)  # fmt: skip
+    "t",
+    "phase_index",
+    "user",
+    "target_pos",
+    "target_rpy",
+    "ipol_pos",
+    "ipol_rpy",
+    "meas_pos",
+    "meas_rpy",
+    "base",
+    "wrench",
+    "mode",
+    "liquid_in_target",
+    "switch_mode",
+)
 
 
 def rpy(R: np.ndarray) -> tuple[float, float, float]:
@@ -59,8 +71,9 @@ class Recorder:
         r["switch_mode"].append(int(switch_mode))
 
     def event(self, t: float, kind: str, phase: str, detail: str = "") -> None:
-        self.events.append({"t": round(float(t), 4), "kind": kind, "phase": phase,
-                            "detail": detail})  # fmt: skip
+        self.events.append(
+            {"t": round(float(t), 4), "kind": kind, "phase": phase, "detail": detail}
+        )
 
     def arrays(self) -> dict[str, np.ndarray]:
         out = {}

@@ -71,20 +71,28 @@ class RerunRecorder:
                 half = [size[0]] * 3 if v.kind == "sphere" else size
                 arch = rr.Ellipsoids3D(half_sizes=[half], colors=[color], fill_mode="solid")
             elif v.kind == "capsule":
-                arch = rr.Capsules3D(lengths=[2 * size[1]], radii=[size[0]], colors=[color],
-                                     translations=[[0, 0, -size[1]]])  # fmt: skip
+                arch = rr.Capsules3D(
+                    lengths=[2 * size[1]],
+                    radii=[size[0]],
+                    colors=[color],
+                    translations=[[0, 0, -size[1]]],
+                )
             elif v.kind == "cylinder":
-                arch = rr.Cylinders3D(lengths=[2 * size[1]], radii=[size[0]], colors=[color],
-                                      fill_mode="solid")  # fmt: skip
+                arch = rr.Cylinders3D(
+                    lengths=[2 * size[1]], radii=[size[0]], colors=[color], fill_mode="solid"
+                )
             else:  # a mesh
                 vert, face = mesh_arrays(m, v.mesh)
-                arch = rr.Mesh3D(vertex_positions=vert, triangle_indices=face,
-                                 albedo_factor=color)  # fmt: skip
+                arch = rr.Mesh3D(vertex_positions=vert, triangle_indices=face, albedo_factor=color)
             q = v.quat  # w, x, y, z
             path = f"world/bodies/b{v.body}/g{v.geom}"
-            rec.log(path, rr.Transform3D(translation=v.pos,
-                                         quaternion=rr.Quaternion(xyzw=[q[1], q[2], q[3], q[0]])),
-                    static=True)  # fmt: skip
+            rec.log(
+                path,
+                rr.Transform3D(
+                    translation=v.pos, quaternion=rr.Quaternion(xyzw=[q[1], q[2], q[3], q[0]])
+                ),
+                static=True,
+            )
             rec.log(path, arch, static=True)
         return drawn_bodies(vis)
 
@@ -94,8 +102,20 @@ class RerunRecorder:
         arrows = rr.Arrows3D(origins=[H[:3, 3]] * 3, vectors=(H[:3, :3] * length).T, colors=rgb)
         self.rec.log(path, arrows)
 
-    def log(self, t: float, phase: str, phase_index: int, channels, trigger: bool,
-            H_target, H_cmd, H_tcp, wrench, frames=None, roles=None) -> None:  # fmt: skip
+    def log(
+        self,
+        t: float,
+        phase: str,
+        phase_index: int,
+        channels,
+        trigger: bool,
+        H_target,
+        H_cmd,
+        H_tcp,
+        wrench,
+        frames=None,
+        roles=None,
+    ) -> None:
         """One tick at time ``t`` [s] of the episode."""
         rr, rec, data = self.rr, self.rec, self.sim.data
         rec.set_time("sim", duration=float(t))

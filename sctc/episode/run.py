@@ -17,8 +17,7 @@ from sctc.episode.episode import (
 from sctc.episode.observation import Command, Observation, User
 from sctc.episode.tasks import TaskSpec
 
-__all__ = ["CONTROLS", "EpisodeError", "EpisodeResult", "load_skill", "resolve_task",
-           "run_episode"]  # fmt: skip
+__all__ = ["CONTROLS", "EpisodeError", "EpisodeResult", "load_skill", "resolve_task", "run_episode"]
 
 
 class _ViewerUser:

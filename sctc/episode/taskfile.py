@@ -43,8 +43,17 @@ from sctc.objects.db import ObjectDB, load_db_checked, parse_quantity
 from sctc.objects.world import World, load_world
 from sctc.paths import models_dir, skills_dir
 
-TASK_KEYS = ("skill", "world", "bind", "start", "tracked", "timeout", "safety_force", "outcomes",
-             "vary")  # fmt: skip
+TASK_KEYS = (
+    "skill",
+    "world",
+    "bind",
+    "start",
+    "tracked",
+    "timeout",
+    "safety_force",
+    "outcomes",
+    "vary",
+)
 OUTCOME_KINDS = ("skill", "liquid", "joint", "offset", "reach")
 
 
@@ -114,8 +123,12 @@ def _container(ctx: _Ctx, role_lv: LV | None, what: str) -> Container | None:
     cls = ctx.world.instance(inst).cls
     props = ctx.db.properties(cls)
     if "inner_radius" not in props or "height" not in props:
-        ctx.err("task-value", f"`{inst}` (a `{cls}`) holds no liquid", role_lv.span,
-                "its class needs the properties inner_radius and height")  # fmt: skip
+        ctx.err(
+            "task-value",
+            f"`{inst}` (a `{cls}`) holds no liquid",
+            role_lv.span,
+            "its class needs the properties inner_radius and height",
+        )
         return None
     return Container(inst, props["inner_radius"].value, props["height"].value)
 
@@ -127,8 +140,12 @@ def _outcome(ctx: _Ctx, item: LV) -> Outcome | None:
     ((kind, kspan),) = item.keys
     body: LV = item.value[kind]  # type: ignore[index]
     if kind not in OUTCOME_KINDS:
-        ctx.err("unknown-outcome", f"unknown outcome `{kind}`", kspan,
-                did_you_mean(kind, OUTCOME_KINDS) or f"use {', '.join(OUTCOME_KINDS)}")  # fmt: skip
+        ctx.err(
+            "unknown-outcome",
+            f"unknown outcome `{kind}`",
+            kspan,
+            did_you_mean(kind, OUTCOME_KINDS) or f"use {', '.join(OUTCOME_KINDS)}",
+        )
         return None
     if kind == "skill":
         if body.value != "success":
@@ -146,8 +163,12 @@ def _outcome(ctx: _Ctx, item: LV) -> Outcome | None:
     }[kind]
     for k, ks in body.keys:
         if k not in allowed:
-            ctx.err("task-format", f"{kind}: unknown field `{k}`", ks,
-                    did_you_mean(k, allowed) or f"its fields: {', '.join(allowed)}")  # fmt: skip
+            ctx.err(
+                "task-format",
+                f"{kind}: unknown field `{k}`",
+                ks,
+                did_you_mean(k, allowed) or f"its fields: {', '.join(allowed)}",
+            )
     ever_lv = body.get("ever")
     ever = bool(ever_lv.value) if ever_lv is not None else False
     if kind == "liquid":
@@ -207,13 +228,21 @@ def _vary(ctx: _Ctx, v: LV | None) -> tuple[VaryGroup, ...]:
             continue
         for k, ks in g.keys:
             if k not in ("objects", "depth", "lateral", "yaw"):
-                ctx.err("task-format", f"vary: unknown field `{k}`", ks,
-                        did_you_mean(k, ("objects", "depth", "lateral", "yaw")))  # fmt: skip
+                ctx.err(
+                    "task-format",
+                    f"vary: unknown field `{k}`",
+                    ks,
+                    did_you_mean(k, ("objects", "depth", "lateral", "yaw")),
+                )
         insts = []
         for o in g.get("objects").value:  # type: ignore[union-attr]
             if str(o.value) not in names:
-                ctx.err("task-role", f"vary: the world has no object `{o.value}`", o.span,
-                        did_you_mean(str(o.value), names))  # fmt: skip
+                ctx.err(
+                    "task-role",
+                    f"vary: the world has no object `{o.value}`",
+                    o.span,
+                    did_you_mean(str(o.value), names),
+                )
             insts.append(str(o.value))
         ranges = []
         for key, dim in (("depth", U.LENGTH), ("lateral", U.LENGTH), ("yaw", U.ANGLE)):
@@ -244,13 +273,13 @@ def parse_task(
     except YamlError as e:
         return None, [error(e.code, e.message, e.span, e.hint)]
     if root is None or not root.is_map:
-        return None, [error("task-format", "a task file maps skill, world, outcomes, ...",
-                            Span(path, 1, 1))]  # fmt: skip
+        return None, [
+            error("task-format", "a task file maps skill, world, outcomes, ...", Span(path, 1, 1))
+        ]
     unknown_keys(root, TASK_KEYS, "task", "task-format", diags)
     sk, wv = root.get("skill"), root.get("world")
     if sk is None or wv is None:
-        diags.append(error("task-format", "a task names its `skill` and its `world`",
-                           root.span))  # fmt: skip
+        diags.append(error("task-format", "a task names its `skill` and its `world`", root.span))
         return None, diags
     skill = _skill_path(str(sk.value), Path(path))
     world, wd = load_world(str(wv.value), db, near=Path(path).resolve().parent)
@@ -274,8 +303,14 @@ def parse_task(
         for role, rs in bv.keys:
             inst = str(bv.value[role].value)  # type: ignore[index]
             if inst not in names:
-                diags.append(error("task-role", f"bind.{role}: the world has no `{inst}`", rs,
-                                   did_you_mean(inst, names)))  # fmt: skip
+                diags.append(
+                    error(
+                        "task-role",
+                        f"bind.{role}: the world has no `{inst}`",
+                        rs,
+                        did_you_mean(inst, names),
+                    )
+                )
             bind[role] = inst
     else:
         from sctc.frontend import check_file
@@ -321,8 +356,12 @@ def parse_task(
     ov = root.get("outcomes")
     if ov is None or not ov.is_list or not ov.value:
         span = ov.span if ov is not None else root.span
-        ctx.err("task-format", "a task declares its `outcomes` (a list)", span,
-                "for example `- skill: success`")  # fmt: skip
+        ctx.err(
+            "task-format",
+            "a task declares its `outcomes` (a list)",
+            span,
+            "for example `- skill: success`",
+        )
     else:
         for item in ov.value:  # type: ignore[union-attr]
             o = _outcome(ctx, item)
@@ -391,8 +430,15 @@ def load_tasks(
         for f in sorted(d.glob("*.yaml")):
             try:
                 if f.stem in out:
-                    raise TaskFileError([error("duplicate-task", f"task `{f.stem}` is defined "
-                                               "twice", Span(str(f), 1, 1))])  # fmt: skip
+                    raise TaskFileError(
+                        [
+                            error(
+                                "duplicate-task",
+                                f"task `{f.stem}` is defined twice",
+                                Span(str(f), 1, 1),
+                            )
+                        ]
+                    )
                 out[f.stem] = load_task(f, db)
             except TaskFileError as exc:
                 if broken is None:

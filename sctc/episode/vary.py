@@ -34,9 +34,12 @@ class Offset(NamedTuple):
     yaw: float
 
     def as_dict(self) -> dict:
-        return {"objects": list(self.instances), "depth_m": round(self.depth, 4),
-                "lateral_m": round(self.lateral, 4),
-                "yaw_deg": round(math.degrees(self.yaw), 3)}  # fmt: skip
+        return {
+            "objects": list(self.instances),
+            "depth_m": round(self.depth, 4),
+            "lateral_m": round(self.lateral, 4),
+            "yaw_deg": round(math.degrees(self.yaw), 3),
+        }
 
 
 def draw(groups: tuple[VaryGroup, ...], seed: int) -> tuple[Offset, ...]:

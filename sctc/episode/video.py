@@ -54,9 +54,15 @@ class VideoWriter:
         self.fps = fps
         self.path = Path(path) if path is not None else Path(out_dir) / "video.mp4"
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._gen = ff.write_frames(str(self.path), size, fps=fps, codec="libx264",
-                                    pix_fmt_out="yuv420p", macro_block_size=16,
-                                    quality=7)  # fmt: skip
+        self._gen = ff.write_frames(
+            str(self.path),
+            size,
+            fps=fps,
+            codec="libx264",
+            pix_fmt_out="yuv420p",
+            macro_block_size=16,
+            quality=7,
+        )
         self._gen.send(None)
         self.camera = mujoco.MjvCamera()
         # behind the user's left shoulder, looking at the workspace ahead of the chair

@@ -22,8 +22,13 @@ from sctc.sim import Simulation
 
 HOLD_S = 0.25  # [s] a key press holds its channel this long (key repeat keeps it held)
 KEYS: dict[str, tuple[int, float]] = {
-    "W": (0, 1.0), "S": (0, -1.0), "A": (1, 1.0), "D": (1, -1.0), "R": (2, 1.0), "F": (2, -1.0),
-}  # fmt: skip
+    "W": (0, 1.0),
+    "S": (0, -1.0),
+    "A": (1, 1.0),
+    "D": (1, -1.0),
+    "R": (2, 1.0),
+    "F": (2, -1.0),
+}
 
 
 class KeyboardViewer:

@@ -14,12 +14,60 @@ from sctc.parse import ast as A
 
 _WORD = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*)*")
 _QUANTITY = re.compile(r"(-?\d+(?:\.\d+)?(?:[eE]-?\d+)?)\s*([A-Za-z]+(?:\*[A-Za-z]+|/[A-Za-z]+)*)")
-KEYWORDS = ("skill", "phase", "initial", "success", "abort", "extends", "use", "map", "constrain",
-            "frame", "hand", "grasp", "stiffness", "damping", "safety", "force", "auto", "move",
-            "drive", "to", "within", "when", "and", "or", "not", "trigger", "time_in_phase",
-            "grasped", "released", "follow", "outside", "box", "hold", "heading", "elbow",
-            "import", "block", "interface", "rates", "relative", "in", "on", "soft", "weight",
-            "scale", "by", "offset", "rotated", "facing", "from", "distance", "angle")  # fmt: skip
+KEYWORDS = (
+    "skill",
+    "phase",
+    "initial",
+    "success",
+    "abort",
+    "extends",
+    "use",
+    "map",
+    "constrain",
+    "frame",
+    "hand",
+    "grasp",
+    "stiffness",
+    "damping",
+    "safety",
+    "force",
+    "auto",
+    "move",
+    "drive",
+    "to",
+    "within",
+    "when",
+    "and",
+    "or",
+    "not",
+    "trigger",
+    "time_in_phase",
+    "grasped",
+    "released",
+    "follow",
+    "outside",
+    "box",
+    "hold",
+    "heading",
+    "elbow",
+    "import",
+    "block",
+    "interface",
+    "rates",
+    "relative",
+    "in",
+    "on",
+    "soft",
+    "weight",
+    "scale",
+    "by",
+    "offset",
+    "rotated",
+    "facing",
+    "from",
+    "distance",
+    "angle",
+)
 
 
 @dataclass(frozen=True)
@@ -184,8 +232,13 @@ def completions(doc: Document, line: int, column: int) -> list[tuple[str, str]]:
     if m and m.group(1) in doc.roles:
         return [(f, "frame") for f in sorted(_class_frames(doc.roles[m.group(1)]))]
     if m and m.group(1) == "ee":
-        return [("tcp", "frame"), ("position", "field"), ("x", "field"), ("y", "field"),
-                ("z", "field")]  # fmt: skip
+        return [
+            ("tcp", "frame"),
+            ("position", "field"),
+            ("x", "field"),
+            ("y", "field"),
+            ("z", "field"),
+        ]
     out: list[tuple[str, str]] = []
     if re.search(r"\d\s*$", text):
         return [(u, "unit") for u in U._ATOMS]

@@ -10,9 +10,16 @@ from urllib.parse import unquote, urlparse
 from sctc.lsp import analysis as AN
 
 _KINDS = {"phase": "Function", "block": "Function", "skill": "Class", "frame": "Variable"}
-_COMPLETION = {"frame": "Field", "phase": "Function", "block": "Function",
-               "channel": "Variable", "role": "Variable", "unit": "Unit",
-               "keyword": "Keyword", "field": "Field"}  # fmt: skip
+_COMPLETION = {
+    "frame": "Field",
+    "phase": "Function",
+    "block": "Function",
+    "channel": "Variable",
+    "role": "Variable",
+    "unit": "Unit",
+    "keyword": "Keyword",
+    "field": "Field",
+}
 
 
 def _path(uri: str) -> str:
@@ -62,8 +69,15 @@ def build_server():
                 continue
             sev = types.DiagnosticSeverity.Error if d.is_error else types.DiagnosticSeverity.Warning
             msg = d.message + (f"\nhint: {d.hint}" if d.hint else "")
-            out.append(types.Diagnostic(range=_range(types, d.span, lines), message=msg,
-                                        severity=sev, code=d.code, source="sctc"))  # fmt: skip
+            out.append(
+                types.Diagnostic(
+                    range=_range(types, d.span, lines),
+                    message=msg,
+                    severity=sev,
+                    code=d.code,
+                    source="sctc",
+                )
+            )
         server.text_document_publish_diagnostics(
             types.PublishDiagnosticsParams(uri=uri, diagnostics=out)
         )
@@ -91,8 +105,7 @@ def build_server():
         text = AN.hover(doc, p.line + 1, p.character + 1)
         if text is None:
             return None
-        return types.Hover(contents=types.MarkupContent(kind=types.MarkupKind.Markdown,
-                                                        value=text))  # fmt: skip
+        return types.Hover(contents=types.MarkupContent(kind=types.MarkupKind.Markdown, value=text))
 
     @server.feature(types.TEXT_DOCUMENT_DEFINITION)
     def definition(ls, params: types.DefinitionParams):
@@ -103,8 +116,9 @@ def build_server():
             return None
         return types.Location(uri=_uri(span.path), range=_range(types, span))
 
-    @server.feature(types.TEXT_DOCUMENT_COMPLETION,
-                    types.CompletionOptions(trigger_characters=["."]))  # fmt: skip
+    @server.feature(
+        types.TEXT_DOCUMENT_COMPLETION, types.CompletionOptions(trigger_characters=["."])
+    )
     def completion(ls, params: types.CompletionParams):
         doc = doc_of(params.text_document.uri)
         p = params.position
@@ -112,9 +126,12 @@ def build_server():
         text = ls.workspace.get_text_document(params.text_document.uri).source
         doc = AN.Document(doc.path, text, doc.diagnostics, doc.module, doc.modules, doc.roles)
         kinds = types.CompletionItemKind
-        items = [types.CompletionItem(label=label, detail=kind,
-                                      kind=getattr(kinds, _COMPLETION.get(kind, "Text")))
-                 for label, kind in AN.completions(doc, p.line + 1, p.character + 1)]  # fmt: skip
+        items = [
+            types.CompletionItem(
+                label=label, detail=kind, kind=getattr(kinds, _COMPLETION.get(kind, "Text"))
+            )
+            for label, kind in AN.completions(doc, p.line + 1, p.character + 1)
+        ]
         return types.CompletionList(is_incomplete=False, items=items)
 
     @server.feature(types.TEXT_DOCUMENT_DOCUMENT_SYMBOL)
@@ -124,8 +141,11 @@ def build_server():
         for s in AN.symbols(doc):
             r = _range(types, s.span, doc.lines)
             kind = getattr(types.SymbolKind, _KINDS.get(s.kind, "Variable"))
-            out.append(types.DocumentSymbol(name=s.name, kind=kind, range=r,
-                                            selection_range=r, detail=s.detail))  # fmt: skip
+            out.append(
+                types.DocumentSymbol(
+                    name=s.name, kind=kind, range=r, selection_range=r, detail=s.detail
+                )
+            )
         return out
 
     @server.feature(types.TEXT_DOCUMENT_FORMATTING)

@@ -173,14 +173,35 @@ def _open(path: Path) -> ctypes.CDLL:
     vp, ip, dp = ctypes.c_void_p, ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_void_p)
     dll.sctc_cycle_new.restype = vp
     dll.sctc_cycle_new.argtypes = [
-        ctypes.c_char_p, vp, vp, ctypes.c_int, ctypes.c_int,  # model, m, d, tcp, nv
-        ip, ip, ip, ip, ip, ip,  # qpos, dof, arm sensors, arm/hand/base actuators
-        ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,  # chair, yaw, prev v/w
-        vp, vp, dp, dp, vp, vp, dp, dp,  # law fn, work, in, out; observer fn, work, in, out
-        vp, vp,  # the stack's ramped hand targets and their goal
+        ctypes.c_char_p,
+        vp,
+        vp,
+        ctypes.c_int,
+        ctypes.c_int,  # model, m, d, tcp, nv
+        ip,
+        ip,
+        ip,
+        ip,
+        ip,
+        ip,  # qpos, dof, arm sensors, arm/hand/base actuators
+        ctypes.c_int,
+        ctypes.c_int,
+        ctypes.c_int,
+        ctypes.c_int,  # chair, yaw, prev v/w
+        vp,
+        vp,
+        dp,
+        dp,
+        vp,
+        vp,
+        dp,
+        dp,  # law fn, work, in, out; observer fn, work, in, out
+        vp,
+        vp,  # the stack's ramped hand targets and their goal
         vp,  # the held object's weight [N] (discounted from the observed force)
-        ctypes.c_char_p, ctypes.c_int,  # error message buffer
-    ]  # fmt: skip
+        ctypes.c_char_p,
+        ctypes.c_int,  # error message buffer
+    ]
     dll.sctc_cycle_free.restype = None
     dll.sctc_cycle_free.argtypes = [vp]
     dll.sctc_cycle_step.restype = ctypes.c_int

@@ -32,8 +32,23 @@ _LOG = logging.getLogger("sctc.native")
 
 
 # the inputs cycle.cpp binds by position (sctc.control.compiled.build_law, build_observer)
-LAW_INPUTS = ("Ht", "Jt", "v", "IPt", "ipv", "HTt", "gains", "q", "qn", "g", "lim", "HCt", "wb",
-              "hand", "hand_lim")  # fmt: skip
+LAW_INPUTS = (
+    "Ht",
+    "Jt",
+    "v",
+    "IPt",
+    "ipv",
+    "HTt",
+    "gains",
+    "q",
+    "qn",
+    "g",
+    "lim",
+    "HCt",
+    "wb",
+    "hand",
+    "hand_lim",
+)
 OBSERVER_INPUTS = ("Mt", "Mpt", "v", "tau", "nle", "state", "Jt")
 
 
@@ -76,22 +91,51 @@ class NativeCycle:
                 raise NativeUnavailable(f"{f.name()}'s inputs changed: update cycle.cpp")
         fn = _symbol
         self._keep = [
-            _ints(ix.qpos), _ints(ix.dof), _ints(ix.arm_torque_sensor), _ints(ix.arm_act),
-            _ints(ix.hand_act), _ints(ix.base_act),
-            _ptrs(law.args), _ptrs(law.res), _ptrs(obs.args), _ptrs(obs.res),
-            law_so, obs_so,
-        ]  # fmt: skip
+            _ints(ix.qpos),
+            _ints(ix.dof),
+            _ints(ix.arm_torque_sensor),
+            _ints(ix.arm_act),
+            _ints(ix.hand_act),
+            _ints(ix.base_act),
+            _ptrs(law.args),
+            _ptrs(law.res),
+            _ptrs(obs.args),
+            _ptrs(obs.res),
+            law_so,
+            obs_so,
+        ]
         k = self._keep
         err = ctypes.create_string_buffer(1024)
         self._handle = dll.sctc_cycle_new(
-            rm.model.saveToString().encode(), sim.model._address, sim.data._address,
-            int(rm.tcp), int(rm.nv), k[0], k[1], k[2], k[3], k[4], k[5],
-            int(ix.chair_site), int(ix.qpos[2]), WB.index("prev_v"), WB.index("prev_w"),
-            fn(law_so, "sctc_law"), fn(law_so, "sctc_law_work"), k[6], k[7],
-            fn(obs_so, "sctc_observer"), fn(obs_so, "sctc_observer_work"), k[8], k[9],
-            stack._hand_now.ctypes.data, stack._hand_goal.ctypes.data,
-            stack._weight.ctypes.data, err, len(err),
-        )  # fmt: skip
+            rm.model.saveToString().encode(),
+            sim.model._address,
+            sim.data._address,
+            int(rm.tcp),
+            int(rm.nv),
+            k[0],
+            k[1],
+            k[2],
+            k[3],
+            k[4],
+            k[5],
+            int(ix.chair_site),
+            int(ix.qpos[2]),
+            WB.index("prev_v"),
+            WB.index("prev_w"),
+            fn(law_so, "sctc_law"),
+            fn(law_so, "sctc_law_work"),
+            k[6],
+            k[7],
+            fn(obs_so, "sctc_observer"),
+            fn(obs_so, "sctc_observer_work"),
+            k[8],
+            k[9],
+            stack._hand_now.ctypes.data,
+            stack._hand_goal.ctypes.data,
+            stack._weight.ctypes.data,
+            err,
+            len(err),
+        )
         if not self._handle:
             raise NativeUnavailable(f"the native cycle refused the scene: {err.value.decode()}")
         self._dll = dll
@@ -113,8 +157,13 @@ class NativeCycle:
             self._free(handle)
             self._handle = None
 
-    def step(self, H_tar: np.ndarray, params: ControllerParams, phase: str = "",
-             step_on_trip: bool = True) -> None:  # fmt: skip
+    def step(
+        self,
+        H_tar: np.ndarray,
+        params: ControllerParams,
+        phase: str = "",
+        step_on_trip: bool = True,
+    ) -> None:
         """One 1 ms cycle toward tcp target ``H_tar`` (4x4, world) with ``params``; raises
         ``SimulationWarning`` as ``Simulation.step`` does. ``step_on_trip=False``: a cycle
         whose safety check trips applies nothing and does not step (as an episode ends)."""
@@ -177,9 +226,16 @@ class NativeCycle:
         tau, IPn, _, base, htau, _ = law.res
         st._H_tcp = law.args[0].copy()
         return st.finish(
-            tau, BaseCommand(float(base[0]), float(base[1])), htau, IPn, obs.res[1],
-            law.args[9], params, self.sim.time, phase,
-        )  # fmt: skip
+            tau,
+            BaseCommand(float(base[0]), float(base[1])),
+            htau,
+            IPn,
+            obs.res[1],
+            law.args[9],
+            params,
+            self.sim.time,
+            phase,
+        )
 
     def _safety(self, params: ControllerParams, phase: str) -> None:
         sim = self.sim
@@ -199,9 +255,14 @@ class NativeCycle:
         law, obs = st._law, st._obs
         tau, IPn, _, base, htau, _ = law.res
         return StackOutput(
-            tau.copy(), BaseCommand(float(base[0]), float(base[1])), htau.copy(), IPn.copy(),
-            law.args[0].copy(), obs.res[1].copy(), st.safety.tripped,
-        )  # fmt: skip
+            tau.copy(),
+            BaseCommand(float(base[0]), float(base[1])),
+            htau.copy(),
+            IPn.copy(),
+            law.args[0].copy(),
+            obs.res[1].copy(),
+            st.safety.tripped,
+        )
 
 
 def native_cycle(sim: Simulation, stack: ControllerStack) -> NativeCycle | None:

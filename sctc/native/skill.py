@@ -44,8 +44,14 @@ FN_FAILED = -3
 S_TIME, S_TPHASE, S_CYCLE, S_VIOL, S_VIOLMAX, S_TRUST, S_ITERS, S_STATUS, S_ONHIM = range(9)
 S_DONE, S_RAMPING, S_FORCE, N_SLOTS = 9, 10, 11, 12
 STATUS = ("free", "solved", "max_iter")
-_REASONS = {NOT_BEGUN: "wrench", TRANSITION: "transition", RELAXED: "relaxation",
-            RESULT: "projection", CONTROL: "safety", WARNING: "warning"}  # fmt: skip
+_REASONS = {
+    NOT_BEGUN: "wrench",
+    TRANSITION: "transition",
+    RELAXED: "relaxation",
+    RESULT: "projection",
+    CONTROL: "safety",
+    WARNING: "warning",
+}
 
 
 class SkillLibrary(NamedTuple):
@@ -72,8 +78,12 @@ def _library(skill: CompiledSkill, cache_dir: Path | None) -> Path:
     tmp = folder / f"skill_{digest}_{os.getpid()}.so"
     src.write_text(source)
     try:
-        subprocess.run([cc, "-O1", "-fPIC", "-shared", str(src), "-o", str(tmp)],
-                       check=True, capture_output=True, text=True)  # fmt: skip
+        subprocess.run(
+            [cc, "-O1", "-fPIC", "-shared", str(src), "-o", str(tmp)],
+            check=True,
+            capture_output=True,
+            text=True,
+        )
         os.replace(tmp, lib)  # atomic: parallel processes may compile the same skill
     except (OSError, subprocess.CalledProcessError) as exc:
         tmp.unlink(missing_ok=True)
@@ -152,11 +162,17 @@ class NativeRuntime:
         L, cfg = rt.layout, rt.cfg
         pc = cfg.projection
         ints = (ctypes.c_int * 7)(
-            L.scalar("t_phase"), L.scalar("auto_active"), L.scalar("auto_done"), L.auto_ds,
-            L.scalar("trigger_edge"), L.wrench, pc.max_sqp_iter,
-        )  # fmt: skip
-        reals = np.array([cfg.dt, rt._max_lin2, rt._min_cos, pc.tol, cfg.hard_tol, pc.model_tol,
-                          pc.step_tol])  # fmt: skip
+            L.scalar("t_phase"),
+            L.scalar("auto_active"),
+            L.scalar("auto_done"),
+            L.auto_ds,
+            L.scalar("trigger_edge"),
+            L.wrench,
+            pc.max_sqp_iter,
+        )
+        reals = np.array(
+            [cfg.dt, rt._max_lin2, rt._min_cos, pc.tol, cfg.hard_tol, pc.model_tol, pc.step_tol]
+        )
         self._handle = dll.sctc_skill_new(_ptr(rt.P), _ptr(rt.H_prev), ints, _ptr(reals))
         self._free = dll.sctc_skill_free
         self._keep: list = [reals]
@@ -165,11 +181,29 @@ class NativeRuntime:
         self._keep.append(so)
         for i, (ph, pj) in enumerate(zip(rt.skill.phases, rt.projectors)):
             g = rt._guard_arrays[i]
-            sym = [ctypes.cast(getattr(so, f"{fns[i][k].name()}{suffix}"), ctypes.c_void_p)
-                   for k in KINDS for suffix in ("", "_work")]  # fmt: skip
+            sym = [
+                ctypes.cast(getattr(so, f"{fns[i][k].name()}{suffix}"), ctypes.c_void_p)
+                for k in KINDS
+                for suffix in ("", "_work")
+            ]
             fptr = (ctypes.c_void_p * 6)(*(s.value for s in sym))
-            arrays = (pj.H_im, pj.H_k, pj.H_next, pj.delta, pj.q, pj._cbuf, pj.l, pj.u, pj.vh,
-                      pj.va, pj.me, g[0], g[1], g[2], pj.native_x)  # fmt: skip
+            arrays = (
+                pj.H_im,
+                pj.H_k,
+                pj.H_next,
+                pj.delta,
+                pj.q,
+                pj._cbuf,
+                pj.l,
+                pj.u,
+                pj.vh,
+                pj.va,
+                pj.me,
+                g[0],
+                g[1],
+                g[2],
+                pj.native_x,
+            )
             aptr = (ctypes.c_void_p * 15)(*(_ptr(a) for a in arrays))
             n_samples = len(ph.autos[0].s) if ph.autos else 0
             if any(len(a.s) != n_samples for a in ph.autos):
@@ -177,9 +211,18 @@ class NativeRuntime:
             prof = np.array([a.duration for a in ph.autos] + [x for a in ph.autos for x in a.s])
             self._keep += [fptr, aptr, prof]
             qp = pj.native_qp.handle if pj.native_qp is not None else None
-            if dll.sctc_skill_add_phase(self._handle, fptr, aptr, qp, pj.n, pj.m,
-                                        len(ph.transitions), len(ph.autos), n_samples,
-                                        _ptr(prof) if prof.size else None):  # fmt: skip
+            if dll.sctc_skill_add_phase(
+                self._handle,
+                fptr,
+                aptr,
+                qp,
+                pj.n,
+                pj.m,
+                len(ph.transitions),
+                len(ph.autos),
+                n_samples,
+                _ptr(prof) if prof.size else None,
+            ):
                 raise NativeUnavailable(f"phase {ph.name!r}: a compiled function's signature")
         self.S = np.zeros(N_SLOTS)
         self._S = _ptr(self.S)
@@ -188,8 +231,12 @@ class NativeRuntime:
         if nc is not None:
             st = nc.stack
             self._cycle_step = ctypes.cast(nc._dll.sctc_cycle_step, ctypes.c_void_p).value
-            self._ptrs = (_ptr(nc._H_tar), _ptr(st._obs.res[1]), _ptr(st._hand_now),
-                          _ptr(st._hand_goal))  # fmt: skip
+            self._ptrs = (
+                _ptr(nc._H_tar),
+                _ptr(st._obs.res[1]),
+                _ptr(st._hand_now),
+                _ptr(st._hand_goal),
+            )
         else:
             self._cycle_step = None
             self._F = rt.P[L.wrench : L.wrench + 6].copy()  # the wrench as it stands
@@ -224,15 +271,42 @@ class NativeRuntime:
             st = nc.stack
             S[S_RAMPING] = 1.0 if st._hand_ramping else 0.0
             code = self._run(
-                self._handle, rt.phase_index, n, 1 if begun else 0, self._cycle_step,
-                nc._handle, params.safety_force, 0 if st.safety.idle else 1,
-                nc._ramp, H_tar, F, hn, hg, len(st._hand_now), self._S,
-            )  # fmt: skip
+                self._handle,
+                rt.phase_index,
+                n,
+                1 if begun else 0,
+                self._cycle_step,
+                nc._handle,
+                params.safety_force,
+                0 if st.safety.idle else 1,
+                nc._ramp,
+                H_tar,
+                F,
+                hn,
+                hg,
+                len(st._hand_now),
+                self._S,
+            )
         else:
             L = rt.layout
             self._F[:] = rt.P[L.wrench : L.wrench + 6]
-            code = self._run(self._handle, rt.phase_index, n, 1 if begun else 0, None, None,
-                             0.0, 0, 0.0, None, F, None, None, 0, self._S)  # fmt: skip
+            code = self._run(
+                self._handle,
+                rt.phase_index,
+                n,
+                1 if begun else 0,
+                None,
+                None,
+                0.0,
+                0,
+                0.0,
+                None,
+                F,
+                None,
+                None,
+                0,
+                self._S,
+            )
         done = int(S[S_DONE])
         self.native_cycles += done
         if code != ALL_DONE:
@@ -261,8 +335,9 @@ class NativeRuntime:
         on_him = S[S_ONHIM] != 0.0
         if not on_him:
             pj._trust = float(S[S_TRUST])
-        return ProjectionResult(pj.H_im if on_him else pj.H_k, int(S[S_ITERS]),
-                                float(pj.vh[0]), (), status)  # fmt: skip
+        return ProjectionResult(
+            pj.H_im if on_him else pj.H_k, int(S[S_ITERS]), float(pj.vh[0]), (), status
+        )
 
     def resume(self, code: int):
         """Finish in Python the cycle handed back with ``code`` (TRANSITION, RELAXED or

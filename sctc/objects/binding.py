@@ -42,7 +42,7 @@ def parse_binds(items: Sequence[str]) -> tuple[dict[str, str], list[Diagnostic]]
                     f"--bind {item!r}: expected ROLE=INSTANCE",
                     None,
                     "for example --bind cup=blue_cup",
-                )  # fmt: skip
+                )
             )
             continue
         out[role.strip()] = inst.strip()

@@ -26,8 +26,9 @@ from sctc.objects.expr import ExprError, Quantity, coordinate
 from sctc.paths import models_dir
 
 # names a property may not take: they already mean something after `role.`
-RESERVED = frozenset({"x", "y", "z", "roll", "pitch", "yaw", "alpha", "beta", "gamma",
-                      "position", "orientation"})  # fmt: skip
+RESERVED = frozenset(
+    {"x", "y", "z", "roll", "pitch", "yaw", "alpha", "beta", "gamma", "position", "orientation"}
+)
 CLASS_KEYS = ("is", "doc", "frames", "properties", "model", "hold")
 # the hand presets that hold an object (`hold:` of a class: how the hand takes it)
 HOLDING_PRESETS = ("power", "pinch", "hook", "hold")

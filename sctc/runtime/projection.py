@@ -143,8 +143,17 @@ class Projector:
         if native_qp and m:
             from sctc.native.skill import NativeQP
 
-            self.native_qp = NativeQP(n, m, phase.hessian, self.q, self._cbuf, self.l, self.u,
-                                      config.max_qp_iter, config.eps_abs)  # fmt: skip
+            self.native_qp = NativeQP(
+                n,
+                m,
+                phase.hessian,
+                self.q,
+                self._cbuf,
+                self.l,
+                self.u,
+                config.max_qp_iter,
+                config.eps_abs,
+            )
             self.native_x = self.native_qp.x
         self.qp = self._make_qp(n, m)
         self._qp_ready = False

@@ -82,8 +82,9 @@ class SingularityWatch:
     in metres per radian of joint motion). Near one, a target the arm cannot move towards
     shows up, like a joint stop, as an "external force"; this names it."""
 
-    def __init__(self, model: mujoco.MjModel, site: int, dofs: np.ndarray,
-                 lever: float = 0.1) -> None:  # fmt: skip
+    def __init__(
+        self, model: mujoco.MjModel, site: int, dofs: np.ndarray, lever: float = 0.1
+    ) -> None:
         self.model, self.site, self.dofs, self.lever = model, int(site), np.asarray(dofs), lever
         self._jp = np.zeros((3, model.nv))
         self._jr = np.zeros((3, model.nv))

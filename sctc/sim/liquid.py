@@ -189,10 +189,20 @@ class _Channel:
         # run with the GIL held, than the rest of the exchange)
         self.runner = rollout.Rollout(nthread=0)
         self.args = [
-            ([L], [self.Ld], n_liquid, _CTRL, self.state[None], self.warmstart, c,
-             self.out_state, self.out_sens, None)
+            (
+                [L],
+                [self.Ld],
+                n_liquid,
+                _CTRL,
+                self.state[None],
+                self.warmstart,
+                c,
+                self.out_state,
+                self.out_sens,
+                None,
+            )
             for c in self.ctrl
-        ]  # fmt: skip
+        ]
         # Plain locks as binary semaphores, held while there is nothing to signal: waking on
         # one takes no Python, where an Event's condition variable runs a dozen lines with
         # the GIL, which the other thread then waits for.

@@ -23,21 +23,30 @@ class ProgressBar:
         eta = el / done * (total - done) if done else math.nan
         t = rec.get("time_s")
         ts = "-" if t is None or (isinstance(t, float) and math.isnan(t)) else f"{t:.1f} s"
-        what = (f"{rec['task']} {rec['control']} {rec['profile']} seed {rec['seed']}: "
-                f"{rec['reason']} {ts}")  # fmt: skip
+        what = (
+            f"{rec['task']} {rec['control']} {rec['profile']} seed {rec['seed']}: "
+            f"{rec['reason']} {ts}"
+        )
         if self.tty:
             n = int(self.width * done / max(1, total))
             bar = "#" * n + "." * (self.width - n)
-            print(f"\r[{bar}] {done}/{total} ({self.ok} ok) ETA {eta / 60:4.1f} min  {what:60.60s}",
-                  end="\n" if done == total else "", file=self.stream, flush=True)  # fmt: skip
+            print(
+                f"\r[{bar}] {done}/{total} ({self.ok} ok) ETA {eta / 60:4.1f} min  {what:60.60s}",
+                end="\n" if done == total else "",
+                file=self.stream,
+                flush=True,
+            )
         else:
-            print(f"[{done}/{total}] {what} (ETA {eta / 60:.1f} min)", file=self.stream,
-                  flush=True)  # fmt: skip
+            print(f"[{done}/{total}] {what} (ETA {eta / 60:.1f} min)", file=self.stream, flush=True)
 
 
 def print_progress(done: int, total: int, rec: dict) -> None:
     """One line per finished trial to stderr."""
     t = rec.get("time_s")
     ts = "-" if t is None or (isinstance(t, float) and math.isnan(t)) else f"{t:.1f} s"
-    print(f"[{done}/{total}] {rec['task']} {rec['control']} {rec['profile']} seed {rec['seed']}: "
-          f"{rec['reason']} {ts}", file=sys.stderr, flush=True)  # fmt: skip
+    print(
+        f"[{done}/{total}] {rec['task']} {rec['control']} {rec['profile']} seed {rec['seed']}: "
+        f"{rec['reason']} {ts}",
+        file=sys.stderr,
+        flush=True,
+    )

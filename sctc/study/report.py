@@ -15,9 +15,16 @@ from sctc.study.results import _clean
 from sctc.study.table import HEAD, PAPER, paper_note, rows
 from sctc.study.trials import CONTROLS
 
-_COLORS = {"success": "#2e7d32", "timeout": "#f9a825", "safety": "#c62828",
-           "joint_limit": "#6a1b9a", "abort": "#37474f", "terminal": "#8d6e63",
-           "error": "#000000", "simulation": "#1565c0"}  # fmt: skip
+_COLORS = {
+    "success": "#2e7d32",
+    "timeout": "#f9a825",
+    "safety": "#c62828",
+    "joint_limit": "#6a1b9a",
+    "abort": "#37474f",
+    "terminal": "#8d6e63",
+    "error": "#000000",
+    "simulation": "#1565c0",
+}
 
 
 def _svg(fig) -> str:
@@ -35,11 +42,15 @@ def _cells(result: dict) -> list[tuple[str, str, str, list[dict]]]:
     recs = result.get("trials", [])
     for task in result["tasks"]:
         for control in CONTROLS:
-            profs = sorted({r["profile"] for r in recs if r["task"] == task
-                            and r["control"] == control})  # fmt: skip
+            profs = sorted(
+                {r["profile"] for r in recs if r["task"] == task and r["control"] == control}
+            )
             for p in profs:
-                rs = [r for r in recs if r["task"] == task and r["control"] == control
-                      and r["profile"] == p]  # fmt: skip
+                rs = [
+                    r
+                    for r in recs
+                    if r["task"] == task and r["control"] == control and r["profile"] == p
+                ]
                 out.append((task, control, p, rs))
     return out
 
@@ -67,8 +78,9 @@ def _strip(result: dict) -> str:
     ax.set_xticks(range(len(cells)))
     ax.set_xticklabels([f"{t}\n{c}\n{p}" for t, c, p, _ in cells], fontsize=7)
     ax.set_ylabel("completion time [s]")
-    ax.set_title("Every trial: filled = success (bar: median), hollow = failure at its timeout",
-                 fontsize=9)  # fmt: skip
+    ax.set_title(
+        "Every trial: filled = success (bar: median), hollow = failure at its timeout", fontsize=9
+    )
     return _svg(fig)
 
 
@@ -79,8 +91,9 @@ def _outcomes(result: dict) -> str:
     import matplotlib.pyplot as plt
 
     cells = _cells(result)
-    reasons = sorted({r["reason"] for *_, rs in cells for r in rs},
-                     key=lambda k: (k != "success", k))  # fmt: skip
+    reasons = sorted(
+        {r["reason"] for *_, rs in cells for r in rs}, key=lambda k: (k != "success", k)
+    )
     fig, ax = plt.subplots(figsize=(max(6, 0.9 * len(cells) + 2), 3.0))
     bottom = [0] * len(cells)
     for why in reasons:
@@ -110,8 +123,13 @@ def _curves(result: dict) -> str:
             xs = [x for x, _ in km]
             ys = [1.0 - y for _, y in km]
             cap = max([trial_timeout(r, 0.0) for r in rs] + xs)
-            ax.step([*xs, cap], [*ys, ys[-1]], where="post",
-                    ls="-" if c == "shared" else "--", label=f"{c} {p}")  # fmt: skip
+            ax.step(
+                [*xs, cap],
+                [*ys, ys[-1]],
+                where="post",
+                ls="-" if c == "shared" else "--",
+                label=f"{c} {p}",
+            )
         ax.set_title(task, fontsize=9)
         ax.set_xlabel("time [s]")
         ax.set_ylim(0, 1.02)
@@ -126,8 +144,9 @@ def _j(xs) -> str:
 
 def _table(head, body) -> str:
     h = "".join(f"<th>{html.escape(c)}</th>" for c in head)
-    b = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in r) + "</tr>"
-                for r in body)  # fmt: skip
+    b = "".join(
+        "<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in r) + "</tr>" for r in body
+    )
     return f"<table><thead><tr>{h}</tr></thead><tbody>{b}</tbody></table>"
 
 
@@ -139,19 +158,26 @@ def render(result: dict) -> str:
     for task, by_prof in result.get("comparisons", {}).items():
         for prof, c in by_prof.items():
             ra, rs = c.get("time_ratio_all"), c.get("time_ratio_successes")
-            comps.append((task, prof,
-                          "-" if not ra else f"{ra[0]:.2f}x [{ra[1]:.2f}-{ra[2]:.2f}]",
-                          "-" if not rs else f"{rs[0]:.2f}x [{rs[1]:.2f}-{rs[2]:.2f}]",
-                          f"{100 * c['success_rate_difference']:+.0f} pts"))  # fmt: skip
+            comps.append(
+                (
+                    task,
+                    prof,
+                    "-" if not ra else f"{ra[0]:.2f}x [{ra[1]:.2f}-{ra[2]:.2f}]",
+                    "-" if not rs else f"{rs[0]:.2f}x [{rs[1]:.2f}-{rs[2]:.2f}]",
+                    f"{100 * c['success_rate_difference']:+.0f} pts",
+                )
+            )
     fails = []
     for task, by_control in result["tasks"].items():
         for control, s in by_control.items():
             for why, n in sorted(s.get("failures_by_phase", {}).items()):
                 fails.append((task, control, why, n))
-    style = ("body{font-family:sans-serif;max-width:1200px;margin:2em auto;color:#222}"
-             "table{border-collapse:collapse;margin:1em 0;font-size:13px}"
-             "td,th{border:1px solid #ccc;padding:3px 8px;text-align:left}"
-             "th{background:#f3f3f3}.row{display:flex;gap:2em;flex-wrap:wrap}")  # fmt: skip
+    style = (
+        "body{font-family:sans-serif;max-width:1200px;margin:2em auto;color:#222}"
+        "table{border-collapse:collapse;margin:1em 0;font-size:13px}"
+        "td,th{border:1px solid #ccc;padding:3px 8px;text-align:left}"
+        "th{background:#f3f3f3}.row{display:flex;gap:2em;flex-wrap:wrap}"
+    )
     parts = [
         "<!doctype html><html><head><meta charset='utf-8'><title>sctc study</title>",
         f"<style>{style}</style></head><body>",
@@ -164,18 +190,29 @@ def render(result: dict) -> str:
         "<div class='row'><div><h2>This study</h2>",
         _table(HEAD[:-1], [r[:-1] for r in rows(result)]),
         "</div><div><h2>The paper's Table I</h2>",
-        _table(("task", "control", "reported"), paper), "</div></div>",
+        _table(("task", "control", "reported"), paper),
+        "</div></div>",
         "<h2>Manual against shared control</h2>",
-        _table(("task", "user", "time ratio, every trial [95 % CI]",
-                "time ratio, successes [95 % CI]", "success rate difference"), comps),
-        "<h2>Completion times</h2>", _strip(result),
-        "<h2>Outcomes</h2>", _outcomes(result),
+        _table(
+            (
+                "task",
+                "user",
+                "time ratio, every trial [95 % CI]",
+                "time ratio, successes [95 % CI]",
+                "success rate difference",
+            ),
+            comps,
+        ),
+        "<h2>Completion times</h2>",
+        _strip(result),
+        "<h2>Outcomes</h2>",
+        _outcomes(result),
         "<h2>Completion curves (Kaplan-Meier, failures censored at the timeout)</h2>",
         _curves(result),
         "<h2>Failures by phase</h2>",
         _table(("task", "control", "reason in phase", "trials"), fails),
         "</body></html>",
-    ]  # fmt: skip
+    ]
     return "\n".join(parts)
 
 

@@ -65,10 +65,18 @@ def run_study(
     records.sort(key=lambda r: order.get(key_of(r), len(order)))
     out = aggregate(records)
     out["trials"] = records
-    out["config"] = {"tasks": list(tasks), "trials": trials, "profiles": list(profiles),
-                     "controls": list(controls), "seed": seed, "workers": workers,
-                     "max_time_s": max_time_s, "vary": vary, "backend": backend,
-                     "shard": list(shard_of) if shard_of else None,
-                     "resumed": len(records) - len(left)}  # fmt: skip
+    out["config"] = {
+        "tasks": list(tasks),
+        "trials": trials,
+        "profiles": list(profiles),
+        "controls": list(controls),
+        "seed": seed,
+        "workers": workers,
+        "max_time_s": max_time_s,
+        "vary": vary,
+        "backend": backend,
+        "shard": list(shard_of) if shard_of else None,
+        "resumed": len(records) - len(left),
+    }
     out["paper"] = PAPER
     return out

@@ -53,7 +53,7 @@ def summarize(records: list[dict]) -> dict:
         "mode_switches_mean": _mean([r.get("mode_switches") for r in records]) or 0.0,
         "mode_switches_median": _r(
             (median_iqr([r.get("mode_switches") for r in records]) or (0.0,))[0], 1
-        ),  # fmt: skip
+        ),
         "safety_trips_mean": _mean([r.get("safety_trips") for r in records]) or 0.0,
         "reasons": reasons,
         "failures_by_phase": by_phase,
@@ -75,8 +75,11 @@ def compare(manual: list[dict], shared: list[dict], seed: int = 0) -> dict:
     r = ratio_interval(censored_times(manual), censored_times(shared), seed=seed)
     if r is not None:
         out["time_ratio_all"] = [round(x, 3) for x in r]
-    r = ratio_interval([x["time_s"] for x in manual if x.get("success")],
-                       [x["time_s"] for x in shared if x.get("success")], seed=seed)  # fmt: skip
+    r = ratio_interval(
+        [x["time_s"] for x in manual if x.get("success")],
+        [x["time_s"] for x in shared if x.get("success")],
+        seed=seed,
+    )
     if r is not None:
         out["time_ratio_successes"] = [round(x, 3) for x in r]
     sm = sum(bool(x.get("success")) for x in manual) / max(1, len(manual))
@@ -104,8 +107,10 @@ def aggregate(records: list[dict]) -> dict:
             out[task][control] = s
         if "manual" in by_control and "shared" in by_control:
             comps[task] = {}
-            profiles = sorted({r["profile"] for r in by_control["manual"]}
-                              & {r["profile"] for r in by_control["shared"]})  # fmt: skip
+            profiles = sorted(
+                {r["profile"] for r in by_control["manual"]}
+                & {r["profile"] for r in by_control["shared"]}
+            )
             for p in profiles:
                 m = [r for r in by_control["manual"] if r["profile"] == p]
                 s_ = [r for r in by_control["shared"] if r["profile"] == p]

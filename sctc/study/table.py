@@ -53,18 +53,33 @@ def rows(result: dict, by_profile: bool = True) -> list[tuple[str, ...]]:
             cells = s.get("profiles", {}).items() if by_profile else [("all", s)]
             for prof, c in cells:
                 ma = c.get("time_s_median_all")
-                out.append((
-                    task, control, prof,
-                    f"{c['successes']}/{c['trials']} {_pct(c.get('success_ci95', (0, 1)))}",
-                    _t(c), "-" if ma is None else f"{ma:.1f}",
-                    f"{c['mode_switches_mean']:.1f}", f"{c['safety_trips_mean']:.1f}",
-                    paper_note(task, control),
-                ))  # fmt: skip
+                out.append(
+                    (
+                        task,
+                        control,
+                        prof,
+                        f"{c['successes']}/{c['trials']} {_pct(c.get('success_ci95', (0, 1)))}",
+                        _t(c),
+                        "-" if ma is None else f"{ma:.1f}",
+                        f"{c['mode_switches_mean']:.1f}",
+                        f"{c['safety_trips_mean']:.1f}",
+                        paper_note(task, control),
+                    )
+                )
     return out
 
 
-HEAD = ("task", "control", "user", "success [95 % CI]", "time [s] median (IQR)",
-        "all [s]", "switches", "trips", "paper (Table I)")  # fmt: skip
+HEAD = (
+    "task",
+    "control",
+    "user",
+    "success [95 % CI]",
+    "time [s] median (IQR)",
+    "all [s]",
+    "switches",
+    "trips",
+    "paper (Table I)",
+)
 
 
 def format_table(result: dict) -> str:
@@ -78,15 +93,20 @@ def format_table(result: dict) -> str:
     lines.insert(1, "  ".join("-" * x for x in w))
     cfg = result.get("config", {})
     if cfg:
-        lines.insert(0, f"Pilot study in simulation: {cfg.get('trials')} trial(s) per cell "
-                        f"({', '.join(cfg.get('profiles', []))}); times in simulated "
-                        "seconds")  # fmt: skip
+        lines.insert(
+            0,
+            f"Pilot study in simulation: {cfg.get('trials')} trial(s) per cell "
+            f"({', '.join(cfg.get('profiles', []))}); times in simulated "
+            "seconds",
+        )
     for task, by_prof in result.get("comparisons", {}).items():
         for prof, c in by_prof.items():
             r = c.get("time_ratio_all")
             if r:
-                lines.append(f"  {task} {prof}: manual/shared time {r[0]:.2f}x [{r[1]:.2f}-"
-                             f"{r[2]:.2f}] (every trial, failures at the timeout)")  # fmt: skip
+                lines.append(
+                    f"  {task} {prof}: manual/shared time {r[0]:.2f}x [{r[1]:.2f}-"
+                    f"{r[2]:.2f}] (every trial, failures at the timeout)"
+                )
     for task, by_control in result["tasks"].items():
         for control, s in by_control.items():
             if s["successes"] < s["trials"]:

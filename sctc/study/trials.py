@@ -29,14 +29,28 @@ class Trial(NamedTuple):
     @property
     def key(self) -> tuple:
         """What identifies the trial's result (its files' place does not)."""
-        return (self.task, self.control, self.profile, self.seed, self.max_time_s,
-                tuple(self.pose_error), self.vary)  # fmt: skip
+        return (
+            self.task,
+            self.control,
+            self.profile,
+            self.seed,
+            self.max_time_s,
+            tuple(self.pose_error),
+            self.vary,
+        )
 
 
 def key_of(rec: dict) -> tuple:
     """:attr:`Trial.key` of a trial's record."""
-    return (rec["task"], rec["control"], rec["profile"], rec["seed"], rec.get("max_time_s"),
-            tuple(rec.get("pose_error") or (0.0, 0.0)), bool(rec.get("vary")))  # fmt: skip
+    return (
+        rec["task"],
+        rec["control"],
+        rec["profile"],
+        rec["seed"],
+        rec.get("max_time_s"),
+        tuple(rec.get("pose_error") or (0.0, 0.0)),
+        bool(rec.get("vary")),
+    )
 
 
 def _known_profile(p: str) -> bool:
@@ -82,8 +96,9 @@ def plan(
                     d = None
                     if out_dir is not None:
                         d = str(Path(out_dir) / task / control / prof / f"seed{seed + i}")
-                    out.append(Trial(task, control, prof, seed + i, max_time_s, d,
-                                     tuple(pose_error), vary))  # fmt: skip
+                    out.append(
+                        Trial(task, control, prof, seed + i, max_time_s, d, tuple(pose_error), vary)
+                    )
     return out
 
 
@@ -114,8 +129,11 @@ def run_trial(trial: Trial) -> dict:
     rec["pose_error"] = list(trial.pose_error)
     try:
         user = make_user(trial.profile, trial.seed)
-        kw = dict(max_time_s=trial.max_time_s, pose_error=trial.pose_error,
-                  vary_seed=trial.seed if trial.vary else None)  # fmt: skip
+        kw = dict(
+            max_time_s=trial.max_time_s,
+            pose_error=trial.pose_error,
+            vary_seed=trial.seed if trial.vary else None,
+        )
         if trial.out_dir is None:
             with tempfile.TemporaryDirectory(prefix="sctc-study-") as d:
                 res = run_episode(trial.task, user, trial.control, trial.seed, d, **kw)
@@ -140,6 +158,10 @@ def run_trial(trial: Trial) -> dict:
         if "placement_offsets" in m:
             rec["placement_offsets"] = m["placement_offsets"]
     except Exception as e:  # noqa: BLE001 - one broken trial must not stop the study
-        rec.update(success=False, reason="error", error=f"{type(e).__name__}: {e}",
-                   traceback=traceback.format_exc(limit=5))  # fmt: skip
+        rec.update(
+            success=False,
+            reason="error",
+            error=f"{type(e).__name__}: {e}",
+            traceback=traceback.format_exc(limit=5),
+        )
     return rec

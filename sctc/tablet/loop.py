@@ -24,8 +24,9 @@ MAX_LAG_S = 0.25  # [s] behind by more than this: give up catching up, restart t
 
 
 class ControlLoop(threading.Thread):
-    def __init__(self, tablet: Tablet, speed: float = 1.0, publish_hz: float = 20.0,
-                 history: int = 2000) -> None:  # fmt: skip
+    def __init__(
+        self, tablet: Tablet, speed: float = 1.0, publish_hz: float = 20.0, history: int = 2000
+    ) -> None:
         super().__init__(name="sctc-control", daemon=True)
         self.tablet = tablet
         self.speed = float(speed)

@@ -53,8 +53,14 @@ def _response(conn: ServerConnection, status: int, body: bytes, ctype: str) -> R
 class TabletServer:
     """Serves ``tablet`` (stepped by ``loop``) on ``host:port`` (``port`` 0: any free port)."""
 
-    def __init__(self, tablet: Tablet, loop: ControlLoop, host: str = "127.0.0.1",
-                 port: int = 8765, rate_hz: float = 20.0) -> None:  # fmt: skip
+    def __init__(
+        self,
+        tablet: Tablet,
+        loop: ControlLoop,
+        host: str = "127.0.0.1",
+        port: int = 8765,
+        rate_hz: float = 20.0,
+    ) -> None:
         self.tablet, self.loop = tablet, loop
         self.host, self.port, self.rate_hz = host, port, rate_hz
         self.conns: dict[ServerConnection, str] = {}
@@ -70,8 +76,9 @@ class TabletServer:
             origin = request.headers.get("Origin")
             if origin is not None and origin not in self._allowed:
                 # another site's page must not drive the robot through the user's browser
-                return _response(conn, http.HTTPStatus.FORBIDDEN, b"origin not allowed\n",
-                                 "text/plain")  # fmt: skip
+                return _response(
+                    conn, http.HTTPStatus.FORBIDDEN, b"origin not allowed\n", "text/plain"
+                )
             return None  # the WebSocket handshake goes on
         if path in STATIC:
             name, ctype = STATIC[path]
@@ -148,9 +155,15 @@ class TabletServer:
     async def run(self) -> None:
         """Serve until :meth:`shutdown`."""
         self._stop = asyncio.get_running_loop().create_future()
-        async with serve(self._handler, self.host, self.port, max_size=MAX_BYTES,
-                         process_request=self._process_request, ping_interval=5,
-                         ping_timeout=5) as server:  # fmt: skip
+        async with serve(
+            self._handler,
+            self.host,
+            self.port,
+            max_size=MAX_BYTES,
+            process_request=self._process_request,
+            ping_interval=5,
+            ping_timeout=5,
+        ) as server:
             self.port = server.sockets[0].getsockname()[1]
             hosts = {"127.0.0.1", "localhost", self.host}
             self._allowed = {f"http://{h}:{self.port}" for h in hosts}

@@ -105,8 +105,13 @@ class Tablet:
     """Everything the page shows and everything it may change. ``user``: ``"page"`` (the
     controlling tab drives the arm), a simulated user profile or ``device:...``."""
 
-    def __init__(self, world: str = "kitchen", user: str = "page", seed: int = 0,
-                 out_dir: str | Path | None = None) -> None:  # fmt: skip
+    def __init__(
+        self,
+        world: str = "kitchen",
+        user: str = "page",
+        seed: int = 0,
+        out_dir: str | Path | None = None,
+    ) -> None:
         self.db = load_db()
         self.world_path = resolve_world_path(world)
         self.seed = seed
@@ -323,8 +328,9 @@ class Tablet:
             if self.out_dir is not None:
                 self.task_seq += 1
                 out = self.out_dir / f"{self.task_seq:03d}_{entry.skill}"
-            ep = Episode(entry.spec, self.user, "shared", self.seed, out,
-                         world=str(self.world_path))  # fmt: skip
+            ep = Episode(
+                entry.spec, self.user, "shared", self.seed, out, world=str(self.world_path)
+            )
             info = self._task_info(entry, ep)
         except Exception as e:  # noqa: BLE001 - shown on the page; EDAN stays idle
             kind = "" if isinstance(e, EpisodeError) else f"{type(e).__name__}: "
@@ -348,8 +354,10 @@ class Tablet:
         phases, svg = [], ""
         if res.skill is not None:
             what = subject(res.skill, dict(entry.binding))
-            phases = [{"name": p.name, "terminal": p.terminal or "",
-                       "mapping": phase_words(p, what)} for p in res.skill.phases]  # fmt: skip
+            phases = [
+                {"name": p.name, "terminal": p.terminal or "", "mapping": phase_words(p, what)}
+                for p in res.skill.phases
+            ]
             g = build_graph(res.skill)  # names only, short guards, top to bottom: tablet-sized
             nodes = tuple(Node(n.name, n.kind, (), ()) for n in g.nodes)
             edges = tuple(Edge(e.source, e.target, _short(e.label)) for e in g.edges)
@@ -360,13 +368,21 @@ class Tablet:
                 svg = to_svg_builtin(g)
             if "<svg" in svg:
                 svg = svg[svg.index("<svg") :]
-        return {"type": "task", "id": entry.id, "skill": entry.skill, "phases": phases,
-                "svg": svg, "channels": list(ep.skill.channels)}  # fmt: skip
+        return {
+            "type": "task",
+            "id": entry.id,
+            "skill": entry.skill,
+            "phases": phases,
+            "svg": svg,
+            "channels": list(ep.skill.channels),
+        }
 
     def _end(self, ep: Episode) -> None:
         res = ep.finish()
-        self.result = {k: res.metrics.get(k) for k in (
-            "success", "reason", "completion_time_s", "liquid_in_target_fraction")}  # fmt: skip
+        self.result = {
+            k: res.metrics.get(k)
+            for k in ("success", "reason", "completion_time_s", "liquid_in_target_fraction")
+        }
         self.status = "success" if res.success else "failed"
         self.message = f"{ep.task.name}: {res.reason} after {res.metrics['sim_time_s']:.1f} s"
         self.log.append(self.message)

@@ -43,8 +43,11 @@ def snapshot(tb: Tablet) -> dict:
     st = sim.state()
     H = st.H_chair
     snap["t"] = round(r.time, 3)
-    snap["chair"] = [round(float(H[0, 3]), 3), round(float(H[1, 3]), 3),
-                     round(math.degrees(math.atan2(H[1, 0], H[0, 0])), 1)]  # fmt: skip
+    snap["chair"] = [
+        round(float(H[0, 3]), 3),
+        round(float(H[1, 3]), 3),
+        round(math.degrees(math.atan2(H[1, 0], H[0, 0])), 1),
+    ]
     raw, trig = tb.last_input
     snap["channels"] = [round(float(c), 3) for c in raw]  # the user's signals
     snap["trigger"] = trig
@@ -53,8 +56,11 @@ def snapshot(tb: Tablet) -> dict:
     out = r.out
     force = float(np.linalg.norm(out.wrench[:3])) if out is not None else 0.0
     thr = float(r.params.safety_force) if r.params is not None else 0.0
-    snap["safety"] = {"tripped": bool(out.tripped) if out is not None else False,
-                      "force": round(force, 2), "threshold": round(thr, 1)}  # fmt: skip
+    snap["safety"] = {
+        "tripped": bool(out.tripped) if out is not None else False,
+        "force": round(force, 2),
+        "threshold": round(thr, 1),
+    }
     snap["scene"] = tb.scene.live(r, sim)
     frames = sim.frames()
     objs = {}
@@ -73,14 +79,12 @@ def snapshot(tb: Tablet) -> dict:
             Hp = r.objects_seen.get(role)
             held = role in r.held
             base = objs.get(inst, {})
-            objs[inst] = (_pose_json(Hp) if Hp is not None else base) | {
-                "role": role, "held": held}  # fmt: skip
+            objs[inst] = (_pose_json(Hp) if Hp is not None else base) | {"role": role, "held": held}
     snap["objects"] = objs
     needed = {n for t in tb.tasks for n in t.needs_in_hand}  # only what the list asks
     snap["in_hand"] = sorted(
-        n for n in needed
-        if objs.get(n, {}).get("held") or is_grasped(sim.model, sim.data, n)
-    )  # fmt: skip
+        n for n in needed if objs.get(n, {}).get("held") or is_grasped(sim.model, sim.data, n)
+    )
     return snap
 
 
@@ -153,5 +157,7 @@ def _pose_json(H: np.ndarray) -> dict:
     yaw = math.atan2(R[1, 0], R[0, 0])
     pitch = math.asin(max(-1.0, min(1.0, -R[2, 0])))
     roll = math.atan2(R[2, 1], R[2, 2])
-    return {"xyz": [round(float(v), 3) for v in H[:3, 3]],
-            "rpy_deg": [round(math.degrees(a), 1) for a in (roll, pitch, yaw)]}  # fmt: skip
+    return {
+        "xyz": [round(float(v), 3) for v in H[:3, 3]],
+        "rpy_deg": [round(math.degrees(a), 1) for a in (roll, pitch, yaw)],
+    }

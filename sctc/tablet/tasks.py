@@ -57,7 +57,8 @@ def task_entries(world: World, db: ObjectDB) -> list[TaskEntry]:
     out = []
     for t in available_tasks(world, db):
         args = ", ".join(f"{r}={i}" for r, i in t.binding)
-        out.append(TaskEntry(f"{t.skill}({args})", t.skill, t.binding, t.needs_in_hand,
-                             _spec(t, world)))  # fmt: skip
+        out.append(
+            TaskEntry(f"{t.skill}({args})", t.skill, t.binding, t.needs_in_hand, _spec(t, world))
+        )
     study = set(default_tasks())
     return sorted(out, key=lambda e: (e.skill not in study, e.id))

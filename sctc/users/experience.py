@@ -64,11 +64,21 @@ class Experience:
 # measures what these levels give. Reaction times: a simple visual reaction takes about
 # 0.2-0.25 s, a choice under uncertainty half as long again (Hick's law), hence 1.5x for a
 # novice and 0.8x for an expert who anticipates.
-NOVICE = Experience("novice", 0.015, math.radians(1.0), 0.7, 3.0, 90.0,
-                    reaction_scale=1.5, noise_scale=1.3, switch_slack=0.7)  # fmt: skip
+NOVICE = Experience(
+    "novice",
+    0.015,
+    math.radians(1.0),
+    0.7,
+    3.0,
+    90.0,
+    reaction_scale=1.5,
+    noise_scale=1.3,
+    switch_slack=0.7,
+)
 REGULAR = Experience("regular", 0.005, 0.0, 1.0, 2.0, 60.0)
-EXPERT = Experience("expert", 0.002, 0.0, 1.2, 1.5, 45.0,
-                    reaction_scale=0.8, noise_scale=0.8, switch_slack=1.4)  # fmt: skip
+EXPERT = Experience(
+    "expert", 0.002, 0.0, 1.2, 1.5, 45.0, reaction_scale=0.8, noise_scale=0.8, switch_slack=1.4
+)
 EXPERIENCES: dict[str, Experience] = {e.name: e for e in (NOVICE, REGULAR, EXPERT)}
 
 

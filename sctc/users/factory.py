@@ -5,8 +5,13 @@ from __future__ import annotations
 from sctc.users.experience import EXPERIENCES, get_experience
 from sctc.users.profiles import PROFILES, get_profile
 
-USER_SPECS = (*sorted(PROFILES), *(f"generic:{p}" for p in sorted(PROFILES)), "replay:FILE",
-              "device:spacemouse", "device:gamepad")  # fmt: skip
+USER_SPECS = (
+    *sorted(PROFILES),
+    *(f"generic:{p}" for p in sorted(PROFILES)),
+    "replay:FILE",
+    "device:spacemouse",
+    "device:gamepad",
+)
 LEVELS = tuple(EXPERIENCES)  # a simulated user's experience: `semg@novice`
 
 

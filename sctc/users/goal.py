@@ -199,13 +199,24 @@ class GoalIntent:
     share of it).
     """
 
-    def __init__(self, aim: float = 0.5, speed: float = 0.06, max_lag: float = 0.02,
-                 stall_s: float = 2.0, back_s: float = 0.5, probe_s: float = 1.0,
-                 patience_s: float = 60.0, margin: float = 0.1,
-                 probe_push: float = 0.6, reach_speed: float = 0.3,
-                 inside: float = 0.02, still_m: float = 0.004,
-                 flow_s: float = 1.0, settle_s: float = 0.6,
-                 view: ViewError | None = None) -> None:  # fmt: skip
+    def __init__(
+        self,
+        aim: float = 0.5,
+        speed: float = 0.06,
+        max_lag: float = 0.02,
+        stall_s: float = 2.0,
+        back_s: float = 0.5,
+        probe_s: float = 1.0,
+        patience_s: float = 60.0,
+        margin: float = 0.1,
+        probe_push: float = 0.6,
+        reach_speed: float = 0.3,
+        inside: float = 0.02,
+        still_m: float = 0.004,
+        flow_s: float = 1.0,
+        settle_s: float = 0.6,
+        view: ViewError | None = None,
+    ) -> None:
         self.reach_speed, self.inside, self.still_m = reach_speed, inside, still_m
         self.flow_s, self.settle_s = flow_s, settle_s
         # [m or rad] a trial that moves the quantity this far on by itself helps
@@ -256,8 +267,9 @@ class GoalIntent:
         if alt is None:
             return Intent(p, Z, Z)
         press = any(c["kind"] == "trigger" and not c.get("negated") for c in alt)
-        conds = [c for c in alt if c["kind"] in ("compare", "range")
-                 and c["expr"].get("kind") != "time"]  # fmt: skip
+        conds = [
+            c for c in alt if c["kind"] in ("compare", "range") and c["expr"].get("kind") != "time"
+        ]
         if any(c["kind"] in _WAIT for c in alt) or (not conds and not press):
             return Intent(p, Z, Z)  # a grasp, a release, an automatic motion, a time: wait
         if not conds:  # only the trigger: the task's outcomes say what is left to do
@@ -369,8 +381,9 @@ class GoalIntent:
         ``value`` up (``up``) or down. When no channel helps twice over, the user is
         ``_exhausted`` (it presses, for a trigger-only exit: the template allows no more)."""
         M = np.asarray(obs.mapping, float)
-        cands = [(i, s) for i in range(M.shape[1]) if np.abs(M[:, i]).sum() > 1e-12
-                 for s in (1.0, -1.0)]  # fmt: skip
+        cands = [
+            (i, s) for i in range(M.shape[1]) if np.abs(M[:, i]).sum() > 1e-12 for s in (1.0, -1.0)
+        ]
         if not cands:
             return Intent(p, Z, Z)
         sign = 1.0 if up else -1.0

@@ -60,15 +60,27 @@ class PlanIntent:
     (more than ``box_m`` [m]); ``dt`` [s]: one plan step (the user's rate).
     """
 
-    def __init__(self, goal: GoalIntent | None = None, view: ViewError | None = None,
-                 track_m: float = 0.04, track_rad: float = 0.2, done_m: float = 0.015,
-                 done_rad: float = 0.08, box_m: float = 0.03,
-                 drive_gain: float = 1.0, drive_speed: float = 0.12,
-                 dt: float = 0.01) -> None:  # fmt: skip
+    def __init__(
+        self,
+        goal: GoalIntent | None = None,
+        view: ViewError | None = None,
+        track_m: float = 0.04,
+        track_rad: float = 0.2,
+        done_m: float = 0.015,
+        done_rad: float = 0.08,
+        box_m: float = 0.03,
+        drive_gain: float = 1.0,
+        drive_speed: float = 0.12,
+        dt: float = 0.01,
+    ) -> None:
         self.goal = goal or GoalIntent(view=view)
         self.view_error = view if view is not None else self.goal.view_error
         self.track_m, self.track_rad, self.done_m, self.done_rad = (
-            track_m, track_rad, done_m, done_rad)  # fmt: skip
+            track_m,
+            track_rad,
+            done_m,
+            done_rad,
+        )
         self.box_m, self.drive_gain, self.drive_speed = box_m, drive_gain, drive_speed
         self.dt = dt
         self.slack = 1.5  # the other part's tolerance in the mode in hand, times track_*
@@ -117,8 +129,12 @@ class PlanIntent:
 
         objects = {r: view.origin(r) for r, _ in obs.skill.parameters}
         objects = {r: H for r, H in objects.items() if H is not None}
-        world = World(objects=objects, grasps=dict(seen.grasps),
-                      wheelchair=seen.wheelchair, grasped=dict(seen.grasped))  # fmt: skip
+        world = World(
+            objects=objects,
+            grasps=dict(seen.grasps),
+            wheelchair=seen.wheelchair,
+            grasped=dict(seen.grasped),
+        )
         self.plan = bind(obs.skill, world, hand(obs), RuntimeConfig(dt=self.dt))
 
     def _plan_view(self, obs):
@@ -129,9 +145,13 @@ class PlanIntent:
 
         rt = self.plan
         ph = rt.skill.phases[rt.phase_index]
-        return obs._replace(phase=rt.phase, target_pose=rt.target_pose,
-                            mapping=phase_mapping(rt), control="shared",
-                            exits=ph.exits)  # fmt: skip
+        return obs._replace(
+            phase=rt.phase,
+            target_pose=rt.target_pose,
+            mapping=phase_mapping(rt),
+            control="shared",
+            exits=ph.exits,
+        )
 
     # ------------------------------------------------------------------ the decision
     def __call__(self, obs, gain_pos: float, gain_rot: float) -> Intent:

@@ -95,8 +95,14 @@ class SimulatedUser:
     and drives the same wanted motion through the mode's mapping.
     """
 
-    def __init__(self, profile: Profile, seed: int = 0, n_channels: int = 3,
-                 generic: bool = False, experience: Experience = REGULAR) -> None:  # fmt: skip
+    def __init__(
+        self,
+        profile: Profile,
+        seed: int = 0,
+        n_channels: int = 3,
+        generic: bool = False,
+        experience: Experience = REGULAR,
+    ) -> None:
         self.device_profile = profile  # the device as specified
         self.profile = experience.apply(profile)  # as this person uses it
         self.experience = experience

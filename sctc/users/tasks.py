@@ -7,8 +7,9 @@ from sctc.users.experience import REGULAR, Experience
 from sctc.users.intents import TaskIntent
 
 
-def make_intent(control: str = "shared", experience: Experience = REGULAR,
-                seed: int = 0) -> TaskIntent:  # fmt: skip
+def make_intent(
+    control: str = "shared", experience: Experience = REGULAR, seed: int = 0
+) -> TaskIntent:
     """A fresh intent: the generic user (``sctc.users.goal``), which sees the objects as far
     off as its ``experience`` says (drawn from ``seed``); under manual control it tracks its
     plan (``sctc.users.plan``)."""
@@ -21,6 +22,7 @@ def make_intent(control: str = "shared", experience: Experience = REGULAR,
         from sctc.users.plan import PlanIntent
 
         s = e.switch_slack
-        return PlanIntent(goal, view, track_m=0.04 * s, track_rad=0.2 * s,
-                          done_m=0.015 * s, done_rad=0.08 * s)  # fmt: skip
+        return PlanIntent(
+            goal, view, track_m=0.04 * s, track_rad=0.2 * s, done_m=0.015 * s, done_rad=0.08 * s
+        )
     return goal

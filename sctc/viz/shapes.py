@@ -51,15 +51,33 @@ def shape_lines(shape: dict, H: np.ndarray, n: int = 32) -> list[np.ndarray]:
         return [np.stack([c + u + v, c - u + v, c - u - v, c + u - v, c + u + v])]
     if kind == "sphere":
         r = float(p.get("radius", 0.1))
-        return [o + r * (np.outer(np.cos(t), R[:, a]) + np.outer(np.sin(t), R[:, b]))
-                for a, b in ((0, 1), (1, 2), (2, 0))]  # fmt: skip
+        return [
+            o + r * (np.outer(np.cos(t), R[:, a]) + np.outer(np.sin(t), R[:, b]))
+            for a, b in ((0, 1), (1, 2), (2, 0))
+        ]
     if kind == "box":
         lo = np.array([_num(x, 2.0) for x in p.get("lo", (-0.1,) * 3)])
         hi = np.array([_num(x, 2.0) for x in p.get("hi", (0.1,) * 3)])
-        c = [np.array([x, y, z]) for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-             for z in (lo[2], hi[2])]  # fmt: skip
+        c = [
+            np.array([x, y, z])
+            for x in (lo[0], hi[0])
+            for y in (lo[1], hi[1])
+            for z in (lo[2], hi[2])
+        ]
         w = [o + R @ q for q in c]
-        edges = [(0, 1), (0, 2), (0, 4), (1, 3), (1, 5), (2, 3), (2, 6), (3, 7), (4, 5),
-                 (4, 6), (5, 7), (6, 7)]  # fmt: skip
+        edges = [
+            (0, 1),
+            (0, 2),
+            (0, 4),
+            (1, 3),
+            (1, 5),
+            (2, 3),
+            (2, 6),
+            (3, 7),
+            (4, 5),
+            (4, 6),
+            (5, 7),
+            (6, 7),
+        ]
         return [np.stack([w[a], w[b]]) for a, b in edges]
     return []

@@ -74,7 +74,16 @@ def test_compiled_law_matches_numpy_reference(robot_model):
     a[14][:] = 1e6
     tau, *_ = law()
     ref, _ = impedance_torque(
-        H, J[:, :10], v[:10], H_d, np.zeros(6), gains, q[3:10], v[3:10], q_null, slice(3, 10),
+        H,
+        J[:, :10],
+        v[:10],
+        H_d,
+        np.zeros(6),
+        gains,
+        q[3:10],
+        v[3:10],
+        q_null,
+        slice(3, 10),
         cfg,
-    )  # fmt: skip
+    )
     np.testing.assert_allclose(tau, ref, rtol=1e-9, atol=1e-9)

@@ -25,16 +25,32 @@ def node_modules() -> Path:
     mods = home / "node_modules"
     if not all((mods / p.rsplit("@", 1)[0] / "package.json").exists() for p in PACKAGES):
         home.mkdir(parents=True, exist_ok=True)
-        subprocess.run(["npm", "install", "--prefix", str(home), "--no-save", "--no-audit",
-                        "--no-fund", *PACKAGES], check=True, capture_output=True)  # fmt: skip
+        subprocess.run(
+            [
+                "npm",
+                "install",
+                "--prefix",
+                str(home),
+                "--no-save",
+                "--no-audit",
+                "--no-fund",
+                *PACKAGES,
+            ],
+            check=True,
+            capture_output=True,
+        )
     return mods
 
 
 def _tokenize(node_modules: Path, files: list[Path]) -> dict:
     env = dict(os.environ, NODE_PATH=str(node_modules))
-    out = subprocess.run(["node", str(ROOT / "editors" / "test" / "tokenize.js"), str(GRAMMAR),
-                          *map(str, files)], check=True, capture_output=True, env=env,
-                         text=True)  # fmt: skip
+    out = subprocess.run(
+        ["node", str(ROOT / "editors" / "test" / "tokenize.js"), str(GRAMMAR), *map(str, files)],
+        check=True,
+        capture_output=True,
+        env=env,
+        text=True,
+    )
     return json.loads(out.stdout)
 
 

@@ -12,9 +12,14 @@ from sctc.episode import TASKS, Command, run_episode
 from sctc.episode.record import LOG_COLUMNS
 
 METRIC_KEYS = {
-    "success", "completion_time_s", "phase_times_s", "input_effort", "mode_switches",
-    "safety_trips", "max_constraint_violation",
-}  # fmt: skip
+    "success",
+    "completion_time_s",
+    "phase_times_s",
+    "input_effort",
+    "mode_switches",
+    "safety_trips",
+    "max_constraint_violation",
+}
 
 
 def _check_files(out, pour=False):
@@ -57,8 +62,14 @@ def test_open_door_reaches_the_push(tmp_path):
 
     from sctc.users.factory import make_user
 
-    r = run_episode("open_door", make_user("spacemouse", 0), seed=0, out_dir=tmp_path,
-                    max_time_s=10.0, hook=hook)  # fmt: skip
+    r = run_episode(
+        "open_door",
+        make_user("spacemouse", 0),
+        seed=0,
+        out_dir=tmp_path,
+        max_time_s=10.0,
+        hook=hook,
+    )
     m, log, events = _check_files(tmp_path)
     entered = [e["phase"] for e in events if e["kind"] == "phase_entered"]
     # the chair lines up, the hand takes the handle, then pushes the leaf
@@ -94,8 +105,7 @@ def test_manual_control_counts_switches(tmp_path):
             assert obs.phase.startswith("manual:")
             return Command((0.5, 0.0, 0.0), False, switch_mode=int(obs.time * 10) % 20 == 6)
 
-    r = run_episode("open_drawer", Switcher(), control="manual", out_dir=tmp_path,
-                    max_time_s=4.0)  # fmt: skip
+    r = run_episode("open_drawer", Switcher(), control="manual", out_dir=tmp_path, max_time_s=4.0)
     m, log, _ = _check_files(tmp_path)
     assert m["mode_switches"] == 2  # presses at 0.6 s and 2.6 s
     assert set(log["mode"]) == {0, 1, 2}
@@ -129,8 +139,7 @@ def test_video_is_an_mp4_at_real_time(tmp_path):  # MUJOCO_GL=egl (tests/conftes
     assert meta["codec"] == "h264" and meta["size"] == (640, 480) and meta["fps"] == 25.0
     assert n == 15  # 0.6 s at 25 frames per simulated second: it plays at real time
     at = tmp_path / "elsewhere" / "clip.mp4"
-    r = run_episode("open_drawer", ScriptedUser(), out_dir=tmp_path / "b", max_time_s=0.2,
-                    video=at)  # fmt: skip
+    r = run_episode("open_drawer", ScriptedUser(), out_dir=tmp_path / "b", max_time_s=0.2, video=at)
     assert r.video_path == at and at.stat().st_size > 0
 
 
@@ -143,16 +152,26 @@ def test_a_rerun_recording_that_rerun_reads(tmp_path):
     from sctc.users import make_user
 
     rrd = tmp_path / "run.rrd"
-    r = run_episode("open_drawer", make_user("semg", 0), out_dir=tmp_path, max_time_s=1.0,
-                    rerun=rrd)  # fmt: skip
+    r = run_episode(
+        "open_drawer", make_user("semg", 0), out_dir=tmp_path, max_time_s=1.0, rerun=rrd
+    )
     assert r.metrics["rerun"] == str(rrd)
     exe = shutil.which("rerun") or str(Path(sys.executable).with_name("rerun"))
     subprocess.run([exe, "rrd", "verify", str(rrd)], check=True, capture_output=True)
-    out = subprocess.run([exe, "rrd", "print", str(rrd)], check=True, capture_output=True,
-                         text=True).stdout  # fmt: skip
-    for path in ("/world/bodies/", "/world/ee/target", "/world/ee/command", "/world/ee/measured",
-                 "/world/constraints/0_cone", "/phase", "/input/x1", "/input/trigger",
-                 "/wrench/force"):  # fmt: skip
+    out = subprocess.run(
+        [exe, "rrd", "print", str(rrd)], check=True, capture_output=True, text=True
+    ).stdout
+    for path in (
+        "/world/bodies/",
+        "/world/ee/target",
+        "/world/ee/command",
+        "/world/ee/measured",
+        "/world/constraints/0_cone",
+        "/phase",
+        "/input/x1",
+        "/input/trigger",
+        "/wrench/force",
+    ):
         assert path in out, path
 
 

@@ -45,9 +45,12 @@ def test_the_grasp_holds_until_a_phase_opens_the_hand(tmp_path):
     assert binding.roles == (("cup", "thermos"),)
     task = task_for_world(skill, path, world.path, world.scene, binding.roles, timeout_s=6.0)
     seen: list[tuple[float, bool]] = []
-    res = run_episode(task, Still(), out_dir=tmp_path / "run",
-                      hook=lambda t, sim: seen.append((t, is_grasped(sim.model, sim.data,
-                                                                     "thermos"))))  # fmt: skip
+    res = run_episode(
+        task,
+        Still(),
+        out_dir=tmp_path / "run",
+        hook=lambda t, sim: seen.append((t, is_grasped(sim.model, sim.data, "thermos"))),
+    )
     assert res.success, res.metrics
     held_until = max(t for t, g in seen if g)
     assert all(g for t, g in seen if t < 1.9)  # hold and still: grasped throughout

@@ -59,8 +59,10 @@ def test_a_stretched_arm_is_near_a_singularity_a_bent_one_is_not():
     sim = Simulation(load_scene("door"))
     watch = SingularityWatch(sim.model, sim.index.tcp_site, sim._arm_dof)
     q = sim.data.qpos
-    arm = [sim.model.jnt_qposadr[mujoco.mj_name2id(sim.model, mujoco.mjtObj.mjOBJ_JOINT, n)]
-           for n in ARM_JOINTS]  # fmt: skip
+    arm = [
+        sim.model.jnt_qposadr[mujoco.mj_name2id(sim.model, mujoco.mjtObj.mjOBJ_JOINT, n)]
+        for n in ARM_JOINTS
+    ]
     q[arm] = ARM_HOME
     mujoco.mj_forward(sim.model, sim.data)
     assert watch.sigma_min(sim.data) > 2 * SINGULAR and watch.update(sim.data) is None

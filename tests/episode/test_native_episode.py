@@ -11,8 +11,9 @@ from sctc.users import make_user
 
 
 def _run(native: bool, control: str = "shared", max_time_s: float = 7.0) -> Episode:
-    ep = Episode("open_drawer", make_user("semg", 1), control, seed=1, max_time_s=max_time_s,
-                 native=native)  # fmt: skip
+    ep = Episode(
+        "open_drawer", make_user("semg", 1), control, seed=1, max_time_s=max_time_s, native=native
+    )
     while ep.advance():
         pass
     return ep

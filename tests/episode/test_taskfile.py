@@ -19,12 +19,19 @@ def test_the_bundled_tasks_are_task_files():
     pour, drawer, door = tasks["pour_water"], tasks["open_drawer"], tasks["open_door"]
     assert pour.binding == (("grasped", "thermos"), ("target", "mug"))
     assert (pour.start, pour.in_hand, pour.liquid, pour.safety_force) == (
-        "in_hand", ("grasped",), True, 25.0)  # fmt: skip
+        "in_hand",
+        ("grasped",),
+        True,
+        25.0,
+    )
     (lq,) = pour.criterion.items
     assert isinstance(lq, LiquidIn) and lq.fraction == 0.8
     assert (lq.source.radius, lq.source.height) == pytest.approx((0.034, 0.25))  # the class's
     assert (drawer.start, drawer.start_back, drawer.tracked) == (
-        "before", 0.15, (("drawer", "handle"),))  # fmt: skip
+        "before",
+        0.15,
+        (("drawer", "handle"),),
+    )
     (j,) = drawer.criterion.items
     assert (j.joint, j.at_least) == ("drawer_slide", pytest.approx(0.2))
     hinge, through = door.criterion.items
@@ -50,7 +57,7 @@ def test_outcomes_measure_the_simulation():
             JointOpen("door_hinge", 1.0, ever=True),
             OffsetPast("wheelchair.origin", "doorway.origin", "x", 0.65),
             SkillSuccess(),
-        )  # fmt: skip
+        )
     )
     crit.bind(sim)
     adr = sim.model.joint("door_hinge").qposadr[0]
@@ -100,8 +107,11 @@ def test_task_file_mistakes_are_located(tmp_path):
     assert role.hint == "did you mean `drawer`?"
     task, diags = _task(tmp_path, "skill: open_drawer.sct\nworld: drawer\n")
     assert task is None and [d.code for d in diags] == ["task-format"]  # no outcomes
-    task, diags = _task(tmp_path, "skill: pour_water.sct\nworld: kitchen\noutcomes:\n"
-                        "  - liquid: {from: target, into: grasped, at_least: 80}\n")  # fmt: skip
+    task, diags = _task(
+        tmp_path,
+        "skill: pour_water.sct\nworld: kitchen\noutcomes:\n"
+        "  - liquid: {from: target, into: grasped, at_least: 80}\n",
+    )
     assert [d.code for d in diags] == ["task-value"]  # 80 is not a fraction
 
 
@@ -184,7 +194,8 @@ def test_placements_vary_within_the_declared_ranges():
     o = draw(door.vary, 7)[0]
     np.testing.assert_allclose(out["door"][:3, 3], (0.97 + o.depth, -0.38 + o.lateral, 0.0))
     assert np.degrees(np.arctan2(out["door"][1, 0], out["door"][0, 0])) == pytest.approx(
-        np.degrees(o.yaw))  # fmt: skip
+        np.degrees(o.yaw)
+    )
 
 
 def test_a_reach_outcome_measures_distance_and_tilt(tmp_path):

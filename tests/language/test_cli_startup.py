@@ -69,8 +69,19 @@ def test_version_and_help_import_neither_parser_nor_commands():
 
 def test_help_still_lists_every_command():
     _, _, out = loaded_by("--help")
-    for cmd in ("compile", "lint", "fmt", "convert", "tasks", "viz", "run", "demo", "study",
-                "bench", "tablet"):  # fmt: skip
+    for cmd in (
+        "compile",
+        "lint",
+        "fmt",
+        "convert",
+        "tasks",
+        "viz",
+        "run",
+        "demo",
+        "study",
+        "bench",
+        "tablet",
+    ):
         assert cmd in out, cmd
 
 
@@ -95,21 +106,33 @@ def test_full_lint_needs_no_simulation():
 
 def test_import_sctc_is_light():
     r = subprocess.run(
-        [sys.executable, "-c", "import sys, sctc, sctc.tablet, sctc.cli, sctc.cli.cmd_run; "
-         f"print(sorted(w for w in {sorted(WATCHED | {'asyncio'})!r} if w in sys.modules))"],
-        capture_output=True, text=True, timeout=120,
-    )  # fmt: skip
+        [
+            sys.executable,
+            "-c",
+            "import sys, sctc, sctc.tablet, sctc.cli, sctc.cli.cmd_run; "
+            f"print(sorted(w for w in {sorted(WATCHED | {'asyncio'})!r} if w in sys.modules))",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "[]", r.stdout
 
 
 def test_tablet_package_names_load_on_use():
     r = subprocess.run(
-        [sys.executable, "-c", "import sctc.tablet as t, sctc.tablet.loop as l, "
-         "sctc.tablet.session as s; from sctc.tablet import Tablet, start_tablet; "
-         "assert t.ControlLoop is l.ControlLoop and Tablet is s.Tablet; print('ok')"],
-        capture_output=True, text=True, timeout=300,
-    )  # fmt: skip
+        [
+            sys.executable,
+            "-c",
+            "import sctc.tablet as t, sctc.tablet.loop as l, "
+            "sctc.tablet.session as s; from sctc.tablet import Tablet, start_tablet; "
+            "assert t.ControlLoop is l.ControlLoop and Tablet is s.Tablet; print('ok')",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert r.returncode == 0 and r.stdout.strip() == "ok", r.stderr
 
 
@@ -117,19 +140,36 @@ def test_a_missing_piece_is_named_by_the_command_that_needs_it():
     """What used to be a start-up warning ("run, demo, study, bench and tablet are
     unavailable") is now the error of the command that needs the missing package."""
     r = subprocess.run(
-        [sys.executable, "-c", "import sys; sys.modules['sctc.episode'] = None; "
-         "from sctc.cli import main; sys.exit(main(sys.argv[1:]))", "run", "pour_water"],
-        capture_output=True, text=True, timeout=120,
-    )  # fmt: skip
+        [
+            sys.executable,
+            "-c",
+            "import sys; sys.modules['sctc.episode'] = None; "
+            "from sctc.cli import main; sys.exit(main(sys.argv[1:]))",
+            "run",
+            "pour_water",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 1
     assert "sctc run: unavailable" in r.stderr and "bash .ci/setup" in r.stderr, r.stderr
     assert "Traceback" not in r.stderr
     # the other commands do not mention it
     r = subprocess.run(
-        [sys.executable, "-c", "import sys; sys.modules['sctc.episode'] = None; "
-         "from sctc.cli import main; sys.exit(main(sys.argv[1:]))", "fmt", "--check", SKILL],
-        capture_output=True, text=True, timeout=120,
-    )  # fmt: skip
+        [
+            sys.executable,
+            "-c",
+            "import sys; sys.modules['sctc.episode'] = None; "
+            "from sctc.cli import main; sys.exit(main(sys.argv[1:]))",
+            "fmt",
+            "--check",
+            SKILL,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 0 and r.stderr == "", r.stderr
 
 
@@ -178,8 +218,11 @@ def test_parser_tables_cached_on_disk(tmp_path):
         env = dict(os.environ, SCTC_CACHE=env_cache)
         return subprocess.run(
             [sys.executable, "-m", "sctc.cli", "fmt", "--check", SKILL],
-            capture_output=True, text=True, timeout=120, env=env,
-        )  # fmt: skip
+            capture_output=True,
+            text=True,
+            timeout=120,
+            env=env,
+        )
 
     r = fmt_check(str(cache))
     assert r.returncode == 0, r.stderr

@@ -19,8 +19,9 @@ class Client:
     """A minimal LSP client: Content-Length framed JSON-RPC over the server's pipes."""
 
     def __init__(self) -> None:
-        self.p = subprocess.Popen([sys.executable, "-m", "sctc.cli", "lsp"],
-                                  stdin=subprocess.PIPE, stdout=subprocess.PIPE)  # fmt: skip
+        self.p = subprocess.Popen(
+            [sys.executable, "-m", "sctc.cli", "lsp"], stdin=subprocess.PIPE, stdout=subprocess.PIPE
+        )
         self.n = 0
         self.notes: list[dict] = []
         # a server that stops answering fails the test instead of hanging it
@@ -39,8 +40,11 @@ class Client:
             if not c:
                 raise EOFError("the server closed its output")
             head += c
-        n = int(next(h for h in head.decode().split("\r\n") if h.lower().startswith(
-            "content-length")).split(":")[1])  # fmt: skip
+        n = int(
+            next(
+                h for h in head.decode().split("\r\n") if h.lower().startswith("content-length")
+            ).split(":")[1]
+        )
         return json.loads(self.p.stdout.read(n))
 
     def request(self, method: str, params: dict) -> dict:
@@ -60,8 +64,10 @@ class Client:
         t0 = time.time()
         while time.time() - t0 < timeout:
             for i, m in enumerate(self.notes):
-                if m.get("method") == "textDocument/publishDiagnostics" and \
-                        m["params"]["uri"] == uri:  # fmt: skip
+                if (
+                    m.get("method") == "textDocument/publishDiagnostics"
+                    and m["params"]["uri"] == uri
+                ):
                     self.notes.pop(i)
                     return m["params"]["diagnostics"]
             self.notes.append(self.read())
@@ -93,8 +99,10 @@ def client():
 
 def _open(c: Client, path: Path, text: str) -> str:
     uri = path.resolve().as_uri()
-    c.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "languageId": "sct",
-                                                       "version": 1, "text": text}})  # fmt: skip
+    c.notify(
+        "textDocument/didOpen",
+        {"textDocument": {"uri": uri, "languageId": "sct", "version": 1, "text": text}},
+    )
     return uri
 
 
@@ -109,9 +117,10 @@ def test_a_live_session(client, tmp_path):
         assert client.diagnostics(uri) == []
         # an unsaved edit: an unknown phase, flagged at its line and column with the CLI's code
         bad = src.replace("-> pull when grasped(drawer)", "-> pul when grasped(drawer)")
-        client.notify("textDocument/didChange", {
-            "textDocument": {"uri": uri, "version": 2},
-            "contentChanges": [{"text": bad}]})  # fmt: skip
+        client.notify(
+            "textDocument/didChange",
+            {"textDocument": {"uri": uri, "version": 2}, "contentChanges": [{"text": bad}]},
+        )
         (d,) = client.diagnostics(uri)
         row = next(i for i, x in enumerate(bad.splitlines()) if "-> pul when" in x)
         assert d["code"] == "unknown-phase" and d["severity"] == 1
@@ -138,11 +147,13 @@ def test_a_live_session(client, tmp_path):
         doc = {"uri": uri}
         h = client.request("textDocument/hover", {"textDocument": doc, "position": pos("5 cm")})
         assert "0.05 m" in h["contents"]["value"]
-        h = client.request("textDocument/hover",
-                           {"textDocument": doc, "position": pos("within_cone", 3)})  # fmt: skip
+        h = client.request(
+            "textDocument/hover", {"textDocument": doc, "position": pos("within_cone", 3)}
+        )
         assert "half_angle: angle" in h["contents"]["value"]
-        loc = client.request("textDocument/definition",
-                             {"textDocument": doc, "position": pos("within_cone", 3)})  # fmt: skip
+        loc = client.request(
+            "textDocument/definition", {"textDocument": doc, "position": pos("within_cone", 3)}
+        )
         assert loc["uri"].endswith("lib/motion.sct")
         i = next(k for k, x in enumerate(lines) if "drawer.grasp" in x)
         at = {"line": i, "character": lines[i].index("drawer.") + len("drawer.")}

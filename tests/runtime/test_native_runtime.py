@@ -61,8 +61,12 @@ def _run(a, b, nrt, inputs, hold: int = 10) -> None:
             n -= 1
             begun = False
         assert np.array_equal(a.H_prev, b.H_prev), (a.cycle, b.cycle)
-        assert (a.cycle, a.time, a.t_phase, a.phase_index) == (b.cycle, b.time, b.t_phase,
-                                                               b.phase_index)  # fmt: skip
+        assert (a.cycle, a.time, a.t_phase, a.phase_index) == (
+            b.cycle,
+            b.time,
+            b.t_phase,
+            b.phase_index,
+        )
         assert a._violation == b._violation
         assert [e[1:] for e in a.log] == [e[1:] for e in b.log]
 

@@ -41,9 +41,16 @@ def _script(scene: str, native: bool) -> list[tuple]:
     def mark(res):
         d = sim.data
         marks.append(
-            (d.time, d.qpos.copy(), d.qvel.copy(), d.ctrl.copy(), tuple(res.last),
-             stack._obs.args[5].copy(), list(stack.safety.events))
-        )  # fmt: skip
+            (
+                d.time,
+                d.qpos.copy(),
+                d.qvel.copy(),
+                d.ctrl.copy(),
+                tuple(res.last),
+                stack._obs.args[5].copy(),
+                list(stack.safety.events),
+            )
+        )
 
     mark(run_closed_loop(sim, stack, 0.4, free, wave, native=native))
     mark(run_closed_loop(sim, stack, 0.6, follow, out_of_box, native=native))

@@ -15,12 +15,17 @@ from sctc.sim.runner import run_closed_loop
 
 FRAMES = {
     "kitchen": {
-        "thermos.origin", "thermos.tip", "thermos.opening", "thermos.grasp",
-        "mug.origin", "mug.opening", "mug.grasp",
+        "thermos.origin",
+        "thermos.tip",
+        "thermos.opening",
+        "thermos.grasp",
+        "mug.origin",
+        "mug.opening",
+        "mug.grasp",
     },
     "drawer": {"drawer.origin", "drawer.handle", "drawer.grasp"},
     "door": {"door.origin", "door.hinge", "door.handle", "door.grasp", "door.passage"},
-}  # fmt: skip
+}
 COMMON = {"wheelchair.origin", "ee.tcp", "ee.flange"}
 
 

@@ -15,8 +15,11 @@ VOLATILE = {"wall_time_s", "out_dir"}
 
 
 def _same(a: dict, b: dict) -> dict:
-    return {k: (a.get(k), b.get(k)) for k in set(a) | set(b) - VOLATILE
-            if k not in VOLATILE and a.get(k) != b.get(k)}  # fmt: skip
+    return {
+        k: (a.get(k), b.get(k))
+        for k in set(a) | set(b) - VOLATILE
+        if k not in VOLATILE and a.get(k) != b.get(k)
+    }
 
 
 def test_shards_split_the_plan_without_overlap():
@@ -31,8 +34,15 @@ def test_shards_split_the_plan_without_overlap():
 
 def test_results_stream_and_resume(tmp_path):
     path = tmp_path / "trials.jsonl"
-    kw = dict(tasks=["open_drawer"], trials=2, profiles=["semg"], controls=["shared"],
-              workers=1, max_time_s=1.5, results=path)  # fmt: skip
+    kw = dict(
+        tasks=["open_drawer"],
+        trials=2,
+        profiles=["semg"],
+        controls=["shared"],
+        workers=1,
+        max_time_s=1.5,
+        results=path,
+    )
     seen = []
     first = study.run_study(progress=lambda d, n, r: seen.append(d), **kw)
     lines = path.read_text().splitlines()
@@ -52,8 +62,14 @@ def test_results_stream_and_resume(tmp_path):
 def test_ray_and_local_agree_trial_for_trial():
     import ray  # noqa: F401 - the ray extra, which the README's test command installs
 
-    kw = dict(tasks=["open_drawer"], trials=2, profiles=["semg"],
-              controls=["shared", "manual"], workers=2, max_time_s=2.0)  # fmt: skip
+    kw = dict(
+        tasks=["open_drawer"],
+        trials=2,
+        profiles=["semg"],
+        controls=["shared", "manual"],
+        workers=2,
+        max_time_s=2.0,
+    )
     local = study.run_study(backend="local", **kw)
     ray_ = study.run_study(backend="ray", **kw)
     assert len(local["trials"]) == len(ray_["trials"]) == 4
@@ -66,8 +82,24 @@ def test_report_and_cli(tmp_path, capsys):
     from sctc.cli import main
 
     out = tmp_path / "report"
-    rc = main(["study", "--tasks", "open_drawer", "--trials", "1", "--profiles", "semg",
-               "--workers", "1", "--max-time", "1.5", "--report", str(out), "--json"])  # fmt: skip
+    rc = main(
+        [
+            "study",
+            "--tasks",
+            "open_drawer",
+            "--trials",
+            "1",
+            "--profiles",
+            "semg",
+            "--workers",
+            "1",
+            "--max-time",
+            "1.5",
+            "--report",
+            str(out),
+            "--json",
+        ]
+    )
     assert rc == 0
     res = json.loads(capsys.readouterr().out)
     cell = res["tasks"]["open_drawer"]["shared"]

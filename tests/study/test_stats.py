@@ -28,9 +28,11 @@ def test_wilson_covers_the_rate_at_its_level():
 
 
 def test_failures_count_at_their_timeout():
-    recs = [{"success": True, "time_s": 30.0, "timeout_s": 90.0},
-            {"success": False, "time_s": 12.0, "timeout_s": 90.0},  # tripped at 12 s
-            {"success": False, "time_s": None, "max_time_s": 60.0}]  # fmt: skip
+    recs = [
+        {"success": True, "time_s": 30.0, "timeout_s": 90.0},
+        {"success": False, "time_s": 12.0, "timeout_s": 90.0},  # tripped at 12 s
+        {"success": False, "time_s": None, "max_time_s": 60.0},
+    ]
     assert censored_times(recs).tolist() == [30.0, 90.0, 60.0]
     assert median_iqr([30.0, None, float("nan"), 50.0]) == (40.0, 35.0, 45.0)
 
@@ -46,8 +48,11 @@ def test_ratio_interval_holds_the_estimate_and_is_seeded():
 
 
 def test_kaplan_meier_censors_failures():
-    recs = [{"success": True, "time_s": 10.0}, {"success": False, "timeout_s": 20.0},
-            {"success": True, "time_s": 30.0, "timeout_s": 40.0}]  # fmt: skip
+    recs = [
+        {"success": True, "time_s": 10.0},
+        {"success": False, "timeout_s": 20.0},
+        {"success": True, "time_s": 30.0, "timeout_s": 40.0},
+    ]
     km = kaplan_meier(recs)
     # 3 at risk at 10 s: 2/3 left; the failure leaves at 20 s; 1 at risk at 30 s: 0 left
     assert km == [(0.0, 1.0), (10.0, pytest.approx(2 / 3)), (30.0, 0.0)]

@@ -23,15 +23,27 @@ def test_plan_pairs_seeds_across_conditions():
 
 
 def _rec(task, control, ok, t, sw=0, reason=None):
-    return {"task": task, "control": control, "profile": "spacemouse", "seed": 0,
-            "success": ok, "time_s": t, "mode_switches": sw, "safety_trips": 0,
-            "reason": reason or ("success" if ok else "timeout"), "timeout_s": 90.0,
-            "final_phase": "approach"}  # fmt: skip
+    return {
+        "task": task,
+        "control": control,
+        "profile": "spacemouse",
+        "seed": 0,
+        "success": ok,
+        "time_s": t,
+        "mode_switches": sw,
+        "safety_trips": 0,
+        "reason": reason or ("success" if ok else "timeout"),
+        "timeout_s": 90.0,
+        "final_phase": "approach",
+    }
 
 
 def test_aggregate_and_table_shape():
-    recs = [_rec("pour_water", "shared", True, 30.0), _rec("pour_water", "shared", False, 90.0),
-            _rec("pour_water", "manual", True, 80.0, 7)]  # fmt: skip
+    recs = [
+        _rec("pour_water", "shared", True, 30.0),
+        _rec("pour_water", "shared", False, 90.0),
+        _rec("pour_water", "manual", True, 80.0, 7),
+    ]
     res = study.aggregate(recs)
     s = res["tasks"]["pour_water"]["shared"]
     assert s["success_rate"] == 0.5 and s["time_s_mean"] == 30.0
@@ -53,8 +65,14 @@ def test_trial_errors_do_not_stop_the_study():
 @pytest.mark.skipif(not SIM, reason="SCTC_SKIP_SIM_TESTS=1")
 def test_tiny_study_two_workers():
     seen = []
-    res = study.run_study(["pour_water"], trials=1, profiles=["spacemouse"], workers=2,
-                          progress=lambda d, n, r: seen.append((d, n)), max_time_s=8.0)  # fmt: skip
+    res = study.run_study(
+        ["pour_water"],
+        trials=1,
+        profiles=["spacemouse"],
+        workers=2,
+        progress=lambda d, n, r: seen.append((d, n)),
+        max_time_s=8.0,
+    )
     cond = res["tasks"]["pour_water"]
     assert set(cond) == {"shared", "manual"}
     for c in cond.values():
@@ -68,8 +86,10 @@ def test_tiny_study_two_workers():
 
 
 def test_manual_failures_are_counted_by_the_plan_phase():
-    r = _rec("open_door", "manual", False, 240.0) | {"final_phase": "manual:rotation",
-                                                     "plan_phase": "press"}  # fmt: skip
+    r = _rec("open_door", "manual", False, 240.0) | {
+        "final_phase": "manual:rotation",
+        "plan_phase": "press",
+    }
     s = study.aggregate([r])["tasks"]["open_door"]["manual"]
     assert s["failures_by_phase"] == {"timeout in press (manual:rotation)": 1}
 
@@ -86,8 +106,14 @@ def test_shared_pour_episode_runs(profile, tmp_path):
     rec = load_recording(res.log_path)
     assert rec.channels.shape[1] == 3 and len(rec.time) > 100
     # replaying the episode's own log reproduces it exactly
-    again = run_episode("pour_water", make_user(f"replay:{res.log_path}"), "shared", 0,
-                        tmp_path / "replay", max_time_s=6.0)  # fmt: skip
+    again = run_episode(
+        "pour_water",
+        make_user(f"replay:{res.log_path}"),
+        "shared",
+        0,
+        tmp_path / "replay",
+        max_time_s=6.0,
+    )
     a, b = np.load(res.log_path), np.load(again.log_path)
     for k in ("user", "target_pos", "meas_pos"):
         assert np.array_equal(a[k], b[k]), k
@@ -106,5 +132,9 @@ def test_a_varied_trial_moves_the_objects_and_records_where():
     assert rec["reason"] != "error", rec
     (off,) = rec["placement_offsets"]
     assert off["objects"] == ["drawer"] and abs(off["lateral_m"]) <= 0.1
-    assert off != study.run_trial(study.Trial("open_drawer", "shared", "semg", 5, 1.0,
-                                              vary=True))["placement_offsets"][0]  # fmt: skip
+    assert (
+        off
+        != study.run_trial(study.Trial("open_drawer", "shared", "semg", 5, 1.0, vary=True))[
+            "placement_offsets"
+        ][0]
+    )

@@ -78,14 +78,18 @@ def test_choose_pour_water_and_watch_the_phases(browser, kitchen_paced, tmp_path
     page.wait_for_function(
         "document.querySelector('#fsm .current[data-phase=lift]') !== null && "
         "document.querySelector('#mapping').innerText.includes('automatic')",
-        timeout=WAIT_MS)  # fmt: skip
+        timeout=WAIT_MS,
+    )
     # the simulated user carries the thermos: the phase changes, the mapping follows
     page.locator("#phase", has_text="carry").or_(page.locator("#phase", has_text="tilt")).wait_for(
-        timeout=WAIT_MS)  # fmt: skip
-    page.wait_for_function("document.querySelector('#mapping').innerText.includes('thermos')",
-                           timeout=WAIT_MS)  # fmt: skip
+        timeout=WAIT_MS
+    )
+    page.wait_for_function(
+        "document.querySelector('#mapping').innerText.includes('thermos')", timeout=WAIT_MS
+    )
     page.locator("#fsm .current[data-phase=tilt]").or_(
-        page.locator("#fsm .current[data-phase=pour]")).wait_for(timeout=WAIT_MS)  # fmt: skip
+        page.locator("#fsm .current[data-phase=pour]")
+    ).wait_for(timeout=WAIT_MS)
     assert page.locator("#objects tr[data-object=mug]").count() == 1
     assert "in hand" in page.locator("#objects tr[data-object=thermos]").inner_text()
     page.locator("#tasks li[data-skill=pour_water][data-ready=true]").wait_for(timeout=WAIT_MS)
@@ -108,7 +112,8 @@ def test_head_switch_from_the_keyboard(browser, kitchen):
     arm.wait_for(timeout=WAIT_MS)
     page.keyboard.press("h")
     page.locator("#devices button[data-device=wheelchair][aria-checked=true]").wait_for(
-        timeout=WAIT_MS)  # fmt: skip
+        timeout=WAIT_MS
+    )
     x0 = h.tablet.robot.sim.state().H_chair[0, 3]
     page.keyboard.down("s")  # drive back, until the chair has moved 5 cm (however slowly)
     deadline = time.monotonic() + WAIT_S
@@ -117,13 +122,12 @@ def test_head_switch_from_the_keyboard(browser, kitchen):
     page.keyboard.up("s")
     assert h.tablet.robot.sim.state().H_chair[0, 3] < x0 - 0.05
     page.keyboard.press("h")
-    page.locator("#devices button[data-device=tablet][aria-checked=true]").wait_for(
-        timeout=WAIT_MS)  # fmt: skip
+    page.locator("#devices button[data-device=tablet][aria-checked=true]").wait_for(timeout=WAIT_MS)
     sel0 = page.locator("#tasks li.selected").get_attribute("data-index")
     page.keyboard.down("s")  # held until the selection moves
     page.wait_for_function(
-        f"document.querySelector('#tasks li.selected').dataset.index !== '{sel0}'",
-        timeout=WAIT_MS)  # fmt: skip
+        f"document.querySelector('#tasks li.selected').dataset.index !== '{sel0}'", timeout=WAIT_MS
+    )
     page.keyboard.up("s")
     page.locator("#devices button[data-device=arm]").click()  # the page itself switches too
     arm.wait_for(timeout=WAIT_MS)
@@ -186,7 +190,8 @@ def test_the_3d_view_draws_the_robot_and_the_constraint(browser, drawer, tmp_pat
     page.wait_for_function(
         f"document.querySelector('#phase').innerText === 'approach' && {frames} > 0 && "
         f"Number(document.querySelector('#scene').dataset.geoms) === {n_geoms}",
-        timeout=WAIT_MS)  # fmt: skip
+        timeout=WAIT_MS,
+    )
     shown = _pixels(page, tmp_path / "scene.png")
     f0 = page.evaluate(frames)
     page.evaluate("sctcScene.showRobot(false)")

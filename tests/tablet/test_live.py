@@ -61,9 +61,15 @@ def test_hostile_messages_are_refused_and_the_loop_goes_on(tablet):
         take_control(tablet, a, me)
         b.send(json.dumps({"type": "input", "channels": [1, 0, 0], "trigger": False}))
         assert "watches" in recv_until(b, "error")["reason"]
-        bad = [b"\x00\xff binary", "{", "[]", '{"type": "input", "channels": [NaN, 0, 0]}',
-               '{"type": "choose", "task": "rm -rf /"}', '{"type": "__proto__"}',
-               json.dumps({"type": "input", "channels": [0, 0, 0], "x": 1})]  # fmt: skip
+        bad = [
+            b"\x00\xff binary",
+            "{",
+            "[]",
+            '{"type": "input", "channels": [NaN, 0, 0]}',
+            '{"type": "choose", "task": "rm -rf /"}',
+            '{"type": "__proto__"}',
+            json.dumps({"type": "input", "channels": [0, 0, 0], "x": 1}),
+        ]
         cycles0, rejected0 = tablet.loop.cycles, tablet.tablet.rejected
         for raw in bad:
             a.send(raw)

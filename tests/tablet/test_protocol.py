@@ -50,12 +50,24 @@ def test_deep_nesting_within_the_size_limit_is_rejected():
 
 
 @settings(max_examples=300, deadline=None)
-@given(st.one_of(st.text(max_size=300), st.binary(max_size=100),
-                 st.recursive(st.none() | st.booleans() | st.floats() | st.text(max_size=8),
-                              lambda c: st.lists(c, max_size=4)
-                              | st.dictionaries(st.sampled_from(
-                                  ["type", "channels", "trigger", "device", "task", "delta"]),
-                                  c, max_size=4), max_leaves=12).map(json.dumps)))  # fmt: skip
+@given(
+    st.one_of(
+        st.text(max_size=300),
+        st.binary(max_size=100),
+        st.recursive(
+            st.none() | st.booleans() | st.floats() | st.text(max_size=8),
+            lambda c: (
+                st.lists(c, max_size=4)
+                | st.dictionaries(
+                    st.sampled_from(["type", "channels", "trigger", "device", "task", "delta"]),
+                    c,
+                    max_size=4,
+                )
+            ),
+            max_leaves=12,
+        ).map(json.dumps),
+    )
+)
 def test_no_input_raises(raw):
     m = parse_message(raw)
     assert isinstance(m, (Message, Rejected))

@@ -102,8 +102,9 @@ def test_tablet_mode_selects_and_chooses_a_task(drawer):
 
 
 def test_a_disconnect_holds_the_robot_still(drawer):
-    drawer.handle("a", Message("choose", task=next(t.id for t in drawer.tasks
-                                                  if t.skill == "open_drawer")))  # fmt: skip
+    drawer.handle(
+        "a", Message("choose", task=next(t.id for t in drawer.tasks if t.skill == "open_drawer"))
+    )
     run(drawer, 0.01)
     ep = drawer.robot
     for _ in range(50):  # the user pushes forward, then the tab goes away mid-motion

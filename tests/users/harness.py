@@ -66,15 +66,31 @@ class PourLoop:
         frames["mug.origin"] = self.mug
         frames["ee.tcp"] = H
         frames["wheelchair.origin"] = np.eye(4)
-        outcome = {"kind": "liquid", "value": self.liquid["in_target"], "goal": 0.8,
-                   "done": False, "source": "thermos", "target": "mug",
-                   "spilled": self.liquid["spilled"]}  # fmt: skip
+        outcome = {
+            "kind": "liquid",
+            "value": self.liquid["in_target"],
+            "goal": 0.8,
+            "done": False,
+            "source": "thermos",
+            "target": "mug",
+            "spilled": self.liquid["spilled"],
+        }
         return Observation(
-            self.t, self.rt.phase, tuple(p.name for p in self.rt.skill.phases), None, frames,
-            dict(self.liquid), H, phase_mapping(self.rt), False, "pour_water", control,
+            self.t,
+            self.rt.phase,
+            tuple(p.name for p in self.rt.skill.phases),
+            None,
+            frames,
+            dict(self.liquid),
+            H,
+            phase_mapping(self.rt),
+            False,
+            "pour_water",
+            control,
             self.rt.skill.phases[self.rt.phase_index].exits,
-            {"grasped": "thermos", "target": "mug"}, (outcome,),
-        )  # fmt: skip
+            {"grasped": "thermos", "target": "mug"},
+            (outcome,),
+        )
 
     def step(self, cmd, cycles: int = 10):
         """Apply ``cmd`` for ``cycles`` runtime cycles (1 ms each)."""
@@ -102,16 +118,35 @@ class ManualPourLoop(PourLoop):
         frames["mug.origin"] = self.mug
         frames["ee.tcp"] = H
         frames["wheelchair.origin"] = np.eye(4)
-        outcome = {"kind": "liquid", "value": self.liquid["in_target"], "goal": 0.8,
-                   "done": False, "source": "thermos", "target": "mug",
-                   "spilled": self.liquid["spilled"]}  # fmt: skip
+        outcome = {
+            "kind": "liquid",
+            "value": self.liquid["in_target"],
+            "goal": 0.8,
+            "done": False,
+            "source": "thermos",
+            "target": "mug",
+            "spilled": self.liquid["spilled"],
+        }
         # the user's plan is the skill (sctc.users.plan): it sees the hand and the objects
         return Observation(
-            self.t, f"manual:{self.mc.mode}", (), None, frames, dict(self.liquid), H,
-            self.mc.mapping(np.eye(4)), False, "pour_water", "manual", (),
-            {"grasped": "thermos", "target": "mug"}, (outcome,),
-            {"grasped": True, "target": False}, self.mc.closed, self.rt.skill,
-        )  # fmt: skip
+            self.t,
+            f"manual:{self.mc.mode}",
+            (),
+            None,
+            frames,
+            dict(self.liquid),
+            H,
+            self.mc.mapping(np.eye(4)),
+            False,
+            "pour_water",
+            "manual",
+            (),
+            {"grasped": "thermos", "target": "mug"},
+            (outcome,),
+            {"grasped": True, "target": False},
+            self.mc.closed,
+            self.rt.skill,
+        )
 
     def step(self, cmd, cycles: int = 10):
         for _ in range(cycles):

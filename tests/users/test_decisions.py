@@ -123,12 +123,29 @@ def _drawer_obs(ee: np.ndarray, opened: float, phase: str, t: float = 0.0) -> Ob
     grasp[:3, :3] = np.column_stack([[0, 0, 1.0], [0, -1.0, 0], -origin[:3, 0]])
     M = np.zeros((6, 3))
     M[:3, :3] = np.eye(3) * 0.08
-    frames = {"drawer.origin": origin, "drawer.grasp": grasp, "ee.tcp": ee,
-              "wheelchair.origin": np.eye(4)}  # fmt: skip
+    frames = {
+        "drawer.origin": origin,
+        "drawer.grasp": grasp,
+        "ee.tcp": ee,
+        "wheelchair.origin": np.eye(4),
+    }
     sk = compiled("open_drawer")
     exits = sk.phases[sk.phase_index(phase)].exits
-    return Observation(t, phase, (), None, frames, None, ee, M, False, "open_drawer", "shared",
-                       exits, {"drawer": "drawer"})  # fmt: skip
+    return Observation(
+        t,
+        phase,
+        (),
+        None,
+        frames,
+        None,
+        ee,
+        M,
+        False,
+        "open_drawer",
+        "shared",
+        exits,
+        {"drawer": "drawer"},
+    )
 
 
 def test_trigger_press_has_reaction_time_and_hold():

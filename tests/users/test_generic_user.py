@@ -17,8 +17,13 @@ from sctc.users.goal import GoalIntent
 
 def test_exits_of_the_drawer_skill():
     skill = check_file(skills_dir() / "open_drawer.sct", load_db()).skill
-    assert steps_to_success(skill) == {"done": 0, "release": 1, "pull": 2, "grasp": 3,
-                                       "approach": 4}  # fmt: skip
+    assert steps_to_success(skill) == {
+        "done": 0,
+        "release": 1,
+        "pull": 2,
+        "grasp": 3,
+        "approach": 4,
+    }
     ex = dict(zip([p.name for p in skill.phases], phase_exits(skill)))
     (to_grasp,) = ex["approach"]
     assert to_grasp["target"] == "grasp" and to_grasp["steps"] == 3
@@ -40,8 +45,7 @@ def test_guards_become_alternatives():
     near = ir.Compare(ir.TimeInPhase(), "<", 1.0)
     g = ir.Not(ir.And((t, ir.Or((near, ir.AutoDone())))))
     alts = _dnf(g)  # not (t and (near or done)) == (not t) or (not near and not done)
-    assert [sorted(c["kind"] for c in a) for a in alts] == [["trigger"], ["auto_done",
-                                                                        "compare"]]  # fmt: skip
+    assert [sorted(c["kind"] for c in a) for a in alts] == [["trigger"], ["auto_done", "compare"]]
     assert all(c.get("negated") for a in alts for c in a)
 
 
