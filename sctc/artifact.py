@@ -29,8 +29,8 @@ from sctc import ir
 from sctc.codegen.compile import CompiledPhase, CompiledSkill
 from sctc.codegen.layout import ParamLayout
 from sctc.codegen.phase import PoseWeights, RowInfo
+from sctc.codegen.profiles import Profile
 from sctc.errors import SctcError
-from sctc.runtime.auto import Profile
 
 FORMAT = "sctc-artifact/1"
 FUNCTION_NAMES = ("start", "iter", "rows", "guards", "hmap")

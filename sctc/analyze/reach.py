@@ -24,10 +24,10 @@ def arm_reach() -> tuple[tuple[float, float, float], float]:
 
         from sctc.paths import models_dir
 
-        xml = models_dir() / "edan" / "edan.xml"  # sctc.sim.robot.edan_xml()
+        xml = models_dir() / "edan" / "edan.xml"  # sctc.robot.edan_xml()
         model = pin.buildModelFromMJCF(str(xml))
         data = model.createData()
-        if not model.existFrame("ee.tcp"):  # sctc.sim.robot.TCP_SITE
+        if not model.existFrame("ee.tcp"):  # sctc.robot.TCP_SITE
             raise KeyError("ee.tcp")
         q = np.zeros(model.nq)
         pin.forwardKinematics(model, data, q)

@@ -14,7 +14,7 @@ from sctc.codegen.goals import phase_exits, phase_shapes
 from sctc.codegen.layout import ParamLayout
 from sctc.codegen.lower import BUILTIN_ROLES, LoweringError
 from sctc.codegen.phase import PhaseFunctions, PoseWeights, RowInfo, compile_phase
-from sctc.runtime.auto import Profile, trapezoid_profile
+from sctc.codegen.profiles import Profile, trapezoid_profile
 
 
 @dataclass(frozen=True)

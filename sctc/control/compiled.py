@@ -83,7 +83,7 @@ def _clip(x, lo, hi):
 
 
 def _hand_idx() -> list[int]:
-    from sctc.sim.robot import HAND_ACTUATED, ROBOT_JOINTS
+    from sctc.robot import HAND_ACTUATED, ROBOT_JOINTS
 
     return [ROBOT_JOINTS.index(n) for n in HAND_ACTUATED]
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from sctc.sim.robot import ARM_JOINTS, BASE_JOINTS, HAND_JOINTS, ROBOT_JOINTS, TCP_SITE, edan_xml
+from sctc.robot import ARM_JOINTS, BASE_JOINTS, HAND_JOINTS, ROBOT_JOINTS, TCP_SITE, edan_xml
 
 
 class RobotModel:
@@ -24,7 +24,7 @@ class RobotModel:
         if tuple(names) != ROBOT_JOINTS:
             raise ValueError(
                 f"Pinocchio joint order {names} differs from ROBOT_JOINTS: keep one joint per "
-                "body in models/edan/edan.xml, in the order of sctc.sim.robot.ROBOT_JOINTS"
+                "body in models/edan/edan.xml, in the order of sctc.robot.ROBOT_JOINTS"
             )
         self.nv = self.model.nv
         self.base = np.arange(len(BASE_JOINTS))

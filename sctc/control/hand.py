@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sctc.ir import HandCommand
-from sctc.sim.robot import FINGERS, HAND_ACTUATED
+from sctc.robot import FINGERS, HAND_ACTUATED
 
 _FLEX_MAX = math.radians(75.0)
 

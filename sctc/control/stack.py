@@ -34,8 +34,8 @@ from sctc.control.interpolator import InterpolatorLimits
 from sctc.control.safety import SafetyMonitor
 from sctc.control.whole_body import BaseCommand, WholeBodyConfig, box_lever
 from sctc.ir import ControllerParams
-from sctc.sim.robot import ARM_HOME, HAND_ACTUATED, ROBOT_JOINTS
-from sctc.sim.state import RobotState
+from sctc.robot import ARM_HOME, HAND_ACTUATED, ROBOT_JOINTS
+from sctc.robot.state import RobotState
 
 __all__ = ["ControllerStack", "RobotState", "StackOutput"]
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sctc.sim.robot import FINGERS, HAND_ACTUATED
+from sctc.robot import FINGERS, HAND_ACTUATED
 
 _PROX = np.array([HAND_ACTUATED.index(f"{f}_prox") for f in FINGERS])
 _MID = np.array([HAND_ACTUATED.index(f"{f}_mid") for f in FINGERS])

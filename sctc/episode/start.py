@@ -12,8 +12,8 @@ from sctc.control import ControllerStack, RobotModel
 from sctc.control.ik import solve_ik
 from sctc.errors import SctcError
 from sctc.ir import ControllerParams, HandCommand
+from sctc.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS
 from sctc.sim import Simulation, is_grasped, load_scene
-from sctc.sim.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS
 from sctc.sim.user import KeepOut
 
 APPROACH_BACK = 0.06  # [m] the pre-grasp pose sits this far back along the approach axis

@@ -111,7 +111,7 @@ struct Qp {
 struct Profile {
   double duration = 0.0;
   std::vector<double> s;
-  // runtime/auto.py Profile.at, operation for operation
+  // codegen/profiles.py Profile.at, operation for operation
   double at(double t) const {
     if (t <= 0.0) return 0.0;
     if (t >= duration) return 1.0;

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from lark import Token, Transformer, v_args
 
+import sctc.parse.ast as A
 from sctc.errors import SctcError
 from sctc.ir import Span
-from sctc.parse import ast as A
 
 
 class BuildError(SctcError):

@@ -18,9 +18,9 @@ from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
+import sctc.runtime.se3 as se3
 from sctc.codegen.layout import ParamLayout
 from sctc.errors import SctcError
-from sctc.runtime import se3
 from sctc.runtime.projection import ProjectionConfig, ProjectionResult, Projector
 
 if TYPE_CHECKING:

@@ -1,12 +1,13 @@
 """Simulation of EDAN in MuJoCo: model files, scenes, stepping, sensors and frame readout."""
 
 from sctc.paths import SCENES, scene_path
+from sctc.robot import ARM_JOINTS, HAND_ACTUATED, ROBOT_JOINTS, edan_xml
+from sctc.robot.state import RobotState
 from sctc.sim.contacts import hand_contacts, is_grasped, is_held
 from sctc.sim.frames import frame_poses, site_pose, wheelchair_pose
-from sctc.sim.robot import ARM_JOINTS, HAND_ACTUATED, ROBOT_JOINTS, edan_xml, robot_index
+from sctc.sim.robot import robot_index
 from sctc.sim.scene import Scene, load_scene
 from sctc.sim.simulation import Simulation, SimulationWarning, WristWrench
-from sctc.sim.state import RobotState
 
 __all__ = [
     "ARM_JOINTS",

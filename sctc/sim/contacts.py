@@ -8,7 +8,7 @@ from typing import NamedTuple
 import mujoco
 import numpy as np
 
-from sctc.sim.robot import FINGERS
+from sctc.robot import FINGERS
 
 
 def _subtree(model: mujoco.MjModel, root: int) -> np.ndarray:

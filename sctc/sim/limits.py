@@ -13,7 +13,7 @@ from typing import NamedTuple
 import mujoco
 import numpy as np
 
-from sctc.sim.robot import ARM_JOINTS
+from sctc.robot import ARM_JOINTS
 
 MARGIN = math.radians(1.0)  # [rad] this close to a stop counts as at it
 RELEASE = math.radians(2.0)  # [rad] and this far from it as away again

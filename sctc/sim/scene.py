@@ -9,9 +9,10 @@ import mujoco
 import numpy as np
 
 from sctc.paths import scene_path
+from sctc.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS
 from sctc.sim.build import SceneSource, build_into
 from sctc.sim.liquid import LiquidModel, compile_liquid, split_liquid
-from sctc.sim.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS, RobotIndex, robot_index
+from sctc.sim.robot import RobotIndex, robot_index
 from sctc.sim.user import SeatedUser
 
 

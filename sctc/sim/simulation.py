@@ -9,11 +9,11 @@ import mujoco
 import numpy as np
 
 from sctc.errors import SctcError
+from sctc.robot import BASE_JOINTS
+from sctc.robot.state import RobotState
 from sctc.sim.frames import frame_poses, site_pose
 from sctc.sim.liquid import LiquidCosim
-from sctc.sim.robot import BASE_JOINTS
 from sctc.sim.scene import Scene
-from sctc.sim.state import RobotState
 
 if TYPE_CHECKING:
     from sctc.control.stack import StackOutput

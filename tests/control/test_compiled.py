@@ -6,8 +6,8 @@ import pytest
 from sctc.control import ControllerStack, WholeBodyFollower
 from sctc.control.spatial import pose, rot_z
 from sctc.ir import ControllerParams, HandCommand, WholeBodyBounds
+from sctc.robot.state import RobotState
 from sctc.sim import Simulation, load_scene
-from sctc.sim.state import RobotState
 
 
 @pytest.mark.parametrize("hold", [False, True])

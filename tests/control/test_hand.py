@@ -5,7 +5,7 @@ import pytest
 
 from sctc.control import CONFIGURATIONS, HandController
 from sctc.ir import ControllerParams, HandCommand
-from sctc.sim.robot import HAND_ACTUATED, ROBOT_JOINTS
+from sctc.robot import HAND_ACTUATED, ROBOT_JOINTS
 
 IDX = [ROBOT_JOINTS.index(n) for n in HAND_ACTUATED]
 DIST = [ROBOT_JOINTS.index(n.replace("_mid", "_dist")) for n in HAND_ACTUATED if "_mid" in n]

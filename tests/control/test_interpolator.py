@@ -51,8 +51,8 @@ def test_trapezoid_is_the_time_optimal_profile():
     full acceleration to the speed limit, cruise, full braking; a triangle when the path is
     too short to reach the speed limit; and the compiled auto-motion profile is the
     equal-thirds trapezoid of its duration."""
+    from sctc.codegen.profiles import trapezoid_profile
     from sctc.control.trajectory import time_parameterize, trapezoid
-    from sctc.runtime.auto import trapezoid_profile
 
     t = np.linspace(0.0, 2.0, 20001)
     s, T = trapezoid(0.8, 2.0, t)

@@ -10,8 +10,8 @@ import mujoco
 import numpy as np
 
 from sctc.paths import models_dir, skills_dir
+from sctc.robot import ARM_JOINTS
 from sctc.sim.limits import JointLimitWatch
-from sctc.sim.robot import ARM_JOINTS
 from sctc.sim.scene import load_scene
 
 
@@ -52,8 +52,8 @@ def test_a_target_beyond_the_stops_stops_the_run_as_a_joint_limit(tmp_path):
 
 
 def test_a_stretched_arm_is_near_a_singularity_a_bent_one_is_not():
+    from sctc.robot import ARM_HOME
     from sctc.sim.limits import SINGULAR, SingularityWatch
-    from sctc.sim.robot import ARM_HOME
     from sctc.sim.simulation import Simulation
 
     sim = Simulation(load_scene("door"))

@@ -10,8 +10,8 @@ from sctc.control.stack import _HAND_IDX
 from sctc.episode.episode import Episode
 from sctc.episode.grasp_sense import GraspSense
 from sctc.episode.perception import InHand
+from sctc.robot import HAND_ACTUATED
 from sctc.sim import is_held
-from sctc.sim.robot import HAND_ACTUATED
 from sctc.users import make_user
 
 

@@ -5,9 +5,9 @@ import numpy as np
 from sctc.control import ControllerStack, RobotModel
 from sctc.control.ik import solve_ik
 from sctc.ir import ControllerParams, HandCommand
+from sctc.robot import ARM_HOME
 from sctc.sim import Simulation, load_scene
 from sctc.sim.contacts import hand_contacts
-from sctc.sim.robot import ARM_HOME
 
 
 def test_pull_drawer_open_by_its_handle():

@@ -16,10 +16,10 @@ from sctc.control import ControllerStack, RobotModel, auto_motion_profile
 from sctc.control.ik import solve_ik
 from sctc.control.spatial import exp3
 from sctc.ir import ControllerParams, HandCommand
+from sctc.robot import ARM_HOME
 from sctc.sim import Simulation, load_scene
 from sctc.sim.contacts import hand_contacts, is_grasped
 from sctc.sim.liquid import liquid_geoms
-from sctc.sim.robot import ARM_HOME
 
 
 @pytest.fixture(scope="module")

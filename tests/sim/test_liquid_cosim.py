@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 
 from sctc.control import ControllerStack
+from sctc.control.loop import run_closed_loop
 from sctc.control.spatial import skew
 from sctc.episode.start import start_in_hand
 from sctc.ir import ControllerParams, HandCommand
 from sctc.sim import Simulation, load_scene
 from sctc.sim.liquid import BLOCK_STEPS, LIQUID_DT, liquid_geoms
-from sctc.sim.runner import run_closed_loop
 from sctc.sim.simulation import SimulationWarning
 
 HOLD = ControllerParams(safety_force=80.0, hand=HandCommand("power", stiffness=1.0))

@@ -6,7 +6,8 @@ import pinocchio as pin
 import pytest
 
 from sctc.control.dynamics import RobotModel
-from sctc.sim.robot import ARM_JOINTS, HAND_ACTUATED, ROBOT_JOINTS, edan_xml, robot_index
+from sctc.robot import ARM_JOINTS, HAND_ACTUATED, ROBOT_JOINTS, edan_xml
+from sctc.sim.robot import robot_index
 
 TOL = 1e-8
 

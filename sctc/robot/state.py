@@ -8,7 +8,7 @@ import numpy as np
 
 
 class RobotState(NamedTuple):
-    """Measured state, arrays in ``sctc.sim.robot.ROBOT_JOINTS`` order."""
+    """Measured state, arrays in ``sctc.robot.ROBOT_JOINTS`` order."""
 
     time: float  # [s]
     q: np.ndarray  # [rad] / [m]
