@@ -48,7 +48,7 @@ def tool_versions() -> dict[str, str]:
 
     return {
         "sctc": __version__,
-        "casadi": ca.__version__,
+        "casadi": getattr(ca, "__version__", "?"),
         "proxsuite": getattr(proxsuite, "__version__", "?"),
         "numpy": numpy.__version__,
         "python": platform.python_version(),

@@ -93,7 +93,8 @@ def expr(e: ir.Expr) -> str:
     if isinstance(e, ir.Force):
         if e.direction is None:
             return "force()"
-        axis = "xyz"[max(range(3), key=lambda i: abs(e.direction[i]))]
+        dirn = e.direction
+        axis = "xyz"[max(range(3), key=lambda i: abs(dirn[i]))]
         return f"force({frame_name(e.frame)}.{axis})"
     if isinstance(e, ir.Input):
         return e.channel
@@ -138,7 +139,7 @@ def guard(g: ir.Guard, top: bool = True) -> str:
     return type(g).__name__
 
 
-def map_term(t: ir.MapTerm | None) -> str:
+def map_term(t: ir.MapTerm | ir.Expr | None) -> str:
     if t is None:
         return ""
     if isinstance(t, ir.Input):

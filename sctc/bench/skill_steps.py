@@ -75,7 +75,7 @@ def record_trace(
         u = np.clip(noise, -1, 1)
         H = b.H_prev.reshape(4, 4, order="F")
         err = goal - H[:3, 3]
-        if scope_world is not None:
+        if scope_world is not None and skill is not None:
             phase = skill.phase(b.phase)
             target = next(
                 (d for d in (_distance_goal(t.guard) for t in phase.transitions) if d), None
@@ -141,9 +141,11 @@ def bench_skill(
     b = bind(
         loaded, World(world["objects"], world["grasps"], world["wheelchair"]), world["ee"], config
     )
-    ts, worst, phases, by_phase = [], 0.0, [], {}
-    worst_free, n_limited = 0.0, 0
-    worst_approach, fallbacks = 0.0, {}
+    ts: list[float] = []
+    phases: list[str] = []
+    by_phase: dict[str, list[float]] = {}
+    fallbacks: dict[str, int] = {}
+    worst, worst_free, n_limited, worst_approach = 0.0, 0.0, 0, 0.0
     gc.collect()
     clock = time.perf_counter
     for u in trace:

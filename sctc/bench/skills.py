@@ -49,6 +49,7 @@ def bundled() -> list[Path]:
 
 def skills_bench(quick: bool = False, progress: Callable[[str], None] | None = None) -> dict:
     out: dict = {}
+    bench_skill: Callable[..., dict] | None
     try:
         from sctc.bench.skill_steps import bench_skill
     except ImportError:  # the runtime is not installed: front-end numbers only

@@ -34,7 +34,7 @@ def run(args) -> int:
         module = None
         if src is not None:
             module, diags = parse_text(src.text, src.path)
-        if module is None:
+        if src is None or module is None:
             print_diags(diags, {src.path: src.text} if src else {}, "text")
             worst = 1
             continue

@@ -37,7 +37,7 @@ def task_for(
                 f"{path} does not compile:\n" + render_text(res.diagnostics, res.sources)
             )
     if task_name is None:
-        if res is not None:
+        if res is not None and res.skill is not None:
             task_name = res.skill.name
         elif path.suffix == ".sctc" or path.is_dir():
             from sctc import artifact
@@ -101,6 +101,7 @@ def world_task(skill, path: Path, world: str | None, binds: list[str]):
     if wfile is None or has_errors(diags):
         text = render_text(sorted(diags, key=sort_key), read_sources(diags)).rstrip()
         raise EpisodeError(f"`{skill.name}` cannot run in {world}:\n{text}")
+    assert wfile.scene is not None  # a world with no scene is a diagnostic above
     return task_for_world(skill, path, wfile.path, wfile.scene, binding.roles)
 
 

@@ -304,10 +304,11 @@ class Buffered:
                 raise ValueError(f"shared input {i} must be a C-contiguous {self.args[i].shape}")
             self.args[i] = arr
         self._buf, self._eval = f.buffer()
+        # CasADi's stubs ask for a size; its binding takes the buffer's own (numpy arrays)
         for i, a in enumerate(self.args):
-            self._buf.set_arg(i, memoryview(a))
-        for i, r in enumerate(self.res):
-            self._buf.set_res(i, memoryview(r))
+            self._buf.set_arg(i, memoryview(a))  # type: ignore[call-arg, arg-type]
+        for i, res in enumerate(self.res):
+            self._buf.set_res(i, memoryview(res))  # type: ignore[call-arg, arg-type]
 
     def __call__(self) -> list[np.ndarray]:
         self._eval()

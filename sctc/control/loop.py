@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -38,28 +38,36 @@ def run_closed_loop(
     steps = int(round(seconds / sim.dt))
     if steps < 1:
         raise ValueError("seconds must cover at least one step")
-    fixed = target if isinstance(target, np.ndarray) else None
+    target_at: TargetFn
+    if isinstance(target, np.ndarray):
+        fixed = target
+
+        def target_at(t: float) -> np.ndarray:  # a fixed pose
+            return fixed
+    else:
+        target_at = target
     cycle = _cycle(sim, stack) if native else None
     if cycle is not None:
         step = cycle.step
         data = sim.data
         for _ in range(steps):
-            step(fixed if fixed is not None else target(data.time), params, phase)
+            step(target_at(data.time), params, phase)
         return RunResult(steps, steps * sim.dt, cycle.output())
-    out = None
+    out: StackOutput | None = None
     for _ in range(steps):
         state = sim.state()
-        H = fixed if fixed is not None else target(state.time)
+        H = target_at(state.time)
         out = stack.step(H, params, state, phase)
         sim.apply(out)
         sim.step()
+    assert out is not None  # steps >= 1
     return RunResult(steps, steps * sim.dt, out)
 
 
 def _cycle(sim: Simulation, stack: ControllerStack):
     from sctc.native.cycle import native_cycle
 
-    cached = stack.native
+    cached: Any = stack.native  # a NativeCycle, False (cannot be built) or None (not tried)
     if cached is None or (cached is not False and cached.sim is not sim):
         cached = native_cycle(sim, stack) or False
         stack.native = cached

@@ -142,7 +142,7 @@ class ControllerStack:
         self._hand_set = False  # _hand_now holds a phase's targets
         self._hand_goal = np.zeros(len(HAND_ACTUATED))
         self._hand_ramping = False  # _hand_now has not reached _hand_goal yet
-        self._H_tcp = np.eye(4)  # the measured tcp pose of the last control()
+        self._H_tcp: np.ndarray = np.eye(4)  # the measured tcp pose of the last control()
         # the held object's weight [N]: the safety force is the observed external force net
         # of it (a fixed array: sctc.native reads it)
         self._weight = np.zeros(1)

@@ -14,6 +14,7 @@ from sctc.errors import SctcError
 from sctc.ir import ControllerParams, HandCommand
 from sctc.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS
 from sctc.sim import Simulation, is_grasped, load_scene
+from sctc.sim.build import SceneSource
 from sctc.sim.user import KeepOut
 
 APPROACH_BACK = 0.06  # [m] the pre-grasp pose sits this far back along the approach axis
@@ -32,7 +33,7 @@ def _run(sim: Simulation, stack: ControllerStack, H, params, seconds: float) -> 
 
 
 def start_at_home(
-    scene: str, placements: Mapping[str, np.ndarray], arm_q=None
+    scene: str | SceneSource, placements: Mapping[str, np.ndarray], arm_q=None
 ) -> tuple[Simulation, ControllerStack]:
     sim = Simulation(load_scene(scene, dict(placements), arm_q=arm_q))
     stack = ControllerStack()

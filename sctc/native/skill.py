@@ -228,6 +228,7 @@ class NativeRuntime:
         self._S = _ptr(self.S)
         self.native_cycles = 0
         self.handed_back: collections.Counter[str] = collections.Counter()
+        self._ptrs: tuple[int | None, int | None, int | None, int | None]
         if nc is not None:
             st = nc.stack
             self._cycle_step = ctypes.cast(nc._dll.sctc_cycle_step, ctypes.c_void_p).value
@@ -255,8 +256,9 @@ class NativeRuntime:
         if self.nc is None:
             return True
         st = self.nc.stack
-        if params is not st._params or st._obs_fresh:
+        if params is None or params is not st._params or st._obs_fresh:
             return False
+        assert params is not None
         b = params.whole_body
         return st._heading is not None or not (b.enabled and b.hold_heading)
 
@@ -323,7 +325,9 @@ class NativeRuntime:
             raise RuntimeError("the compiled control law or observer failed to evaluate")
         if code == -2:
             why = self._dll.sctc_skill_error(self._handle).decode(errors="replace")
-            raise self.nc._error(-2) if not why else RuntimeError(why)
+            if why or self.nc is None:
+                raise RuntimeError(why or "the compiled cycle failed")
+            raise self.nc._error(-2)
         return RunResult(code, done)
 
     def projection(self):

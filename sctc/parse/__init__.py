@@ -218,8 +218,8 @@ def parse_text(text: str, path: str) -> tuple[ast.Module | None, list[Diagnostic
                 error("nesting-too-deep", "an expression is nested too deeply", Span(path, 1, 1))
             ]
         # a bug in the AST builder must not become a traceback for the author
-        line = getattr(getattr(exc, "obj", None), "meta", None)
-        where = Span(path, getattr(line, "line", 1) or 1, getattr(line, "column", 1) or 1)
+        meta = getattr(getattr(exc, "obj", None), "meta", None)
+        where = Span(path, getattr(meta, "line", 1) or 1, getattr(meta, "column", 1) or 1)
         return None, [
             error(
                 "internal",

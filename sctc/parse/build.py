@@ -32,6 +32,15 @@ def _code(line: str) -> str:
     return line.rstrip()
 
 
+def _bin(op: str):
+    """The transformer method of the binary operator ``op``."""
+
+    def f(self, meta, ch):
+        return A.BinOp(op, ch[0], ch[1], self._span(meta))
+
+    return f
+
+
 @v_args(meta=True)
 class AstBuilder(Transformer):
     def __init__(self, path: str, text: str = ""):
@@ -81,12 +90,6 @@ class AstBuilder(Transformer):
 
     def arg_pair(self, meta, ch):
         return A.Arg(ch[0], pair=ch[1])
-
-    def _bin(op):  # noqa: N805
-        def f(self, meta, ch):
-            return A.BinOp(op, ch[0], ch[1], self._span(meta))
-
-        return f
 
     add = _bin("+")
     sub = _bin("-")

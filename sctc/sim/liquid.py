@@ -263,10 +263,10 @@ def _worker(ch: _Channel) -> None:
 
 
 # the Levi-Civita symbol as a (9, 3) matrix: (a outer b).reshape(9) @ _EPS = a x b
-_EPS = np.zeros((3, 3, 3))
-_EPS[0, 1, 2] = _EPS[1, 2, 0] = _EPS[2, 0, 1] = 1.0
-_EPS[0, 2, 1] = _EPS[2, 1, 0] = _EPS[1, 0, 2] = -1.0
-_EPS = _EPS.transpose(1, 2, 0).reshape(9, 3)
+_LEVI = np.zeros((3, 3, 3))
+_LEVI[0, 1, 2] = _LEVI[1, 2, 0] = _LEVI[2, 0, 1] = 1.0
+_LEVI[0, 2, 1] = _LEVI[2, 1, 0] = _LEVI[1, 0, 2] = -1.0
+_EPS = _LEVI.transpose(1, 2, 0).reshape(9, 3)
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:

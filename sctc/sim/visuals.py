@@ -46,6 +46,14 @@ def _robot_root(model: mujoco.MjModel) -> int:
     return int(model.body_rootid[bid]) if bid >= 0 else -1
 
 
+def _f3(a) -> tuple[float, float, float]:
+    return (float(a[0]), float(a[1]), float(a[2]))
+
+
+def _f4(a) -> tuple[float, float, float, float]:
+    return (float(a[0]), float(a[1]), float(a[2]), float(a[3]))
+
+
 def visuals(model: mujoco.MjModel) -> list[Visual]:
     """The model's visible geoms (heightfields and SDFs left out)."""
     root = _robot_root(model)
@@ -60,10 +68,10 @@ def visuals(model: mujoco.MjModel) -> list[Visual]:
                 geom=g,
                 body=b,
                 kind=kind,
-                size=tuple(float(v) for v in model.geom_size[g]),
-                rgba=tuple(float(v) for v in np.clip(model.geom_rgba[g], 0.0, 1.0)),
-                pos=tuple(float(v) for v in model.geom_pos[g]),
-                quat=tuple(float(v) for v in model.geom_quat[g]),
+                size=_f3(model.geom_size[g]),
+                rgba=_f4(np.clip(model.geom_rgba[g], 0.0, 1.0)),
+                pos=_f3(model.geom_pos[g]),
+                quat=_f4(model.geom_quat[g]),
                 mesh=int(model.geom_dataid[g]) if kind == "mesh" else -1,
                 robot=root >= 0 and int(model.body_rootid[b]) == root,
             )

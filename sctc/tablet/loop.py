@@ -38,7 +38,7 @@ class ControlLoop(threading.Thread):
         self.latest: dict | None = None
         self.error: str | None = None
         self._halt = threading.Event()
-        self._rt = deque(maxlen=100)  # (wall, cycles) over the last second
+        self._rt: deque[tuple[float, int]] = deque(maxlen=100)  # (wall, cycles), last second
 
     def stop(self) -> None:
         self._halt.set()

@@ -260,7 +260,7 @@ class Tablet:
     def _raw(self, obs: Observation | None) -> Command:
         """The 3-D input this cycle, from the device, the simulated user or the page."""
         if self.device_user is not None:
-            return self.device_user.act(obs)  # type: ignore[arg-type]
+            return self.device_user.act(obs)
         with self.lock:
             fresh = time.monotonic() - self._page_time < INPUT_TIMEOUT_S
             page = self._page_cmd if fresh else Command((0.0, 0.0, 0.0))

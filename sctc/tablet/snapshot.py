@@ -75,11 +75,11 @@ def snapshot(tb: Tablet) -> dict:
         snap["progress"] = round(float(r.crit.progress(sim)), 3)
         if r.liquid:
             snap["liquid"] = {k: round(v, 3) for k, v in r.liquid.items()}
-        for role, inst in r.inst_of.items():
+        for role, name in r.inst_of.items():
             Hp = r.objects_seen.get(role)
             held = role in r.held
-            base = objs.get(inst, {})
-            objs[inst] = (_pose_json(Hp) if Hp is not None else base) | {"role": role, "held": held}
+            base = objs.get(name, {})
+            objs[name] = (_pose_json(Hp) if Hp is not None else base) | {"role": role, "held": held}
     snap["objects"] = objs
     needed = {n for t in tb.tasks for n in t.needs_in_hand}  # only what the list asks
     snap["in_hand"] = sorted(

@@ -154,7 +154,7 @@ def to_svg_builtin(g: Graph) -> str:
     for r, nodes in sorted(cols.items()):
         y = 30.0
         for n in nodes:
-            h = LINE_H * (len(_lines(n)) + 1 + (1 if n.blocks else 0)) + 16
+            h = float(LINE_H * (len(_lines(n)) + 1 + (1 if n.blocks else 0)) + 16)
             box[n.name] = (40 + r * (NODE_W + GAP_X), y, NODE_W, h)
             y += h + GAP_Y
         height = max(height, y)

@@ -56,15 +56,15 @@ def shape_lines(shape: dict, H: np.ndarray, n: int = 32) -> list[np.ndarray]:
             for a, b in ((0, 1), (1, 2), (2, 0))
         ]
     if kind == "box":
-        lo = np.array([_num(x, 2.0) for x in p.get("lo", (-0.1,) * 3)])
-        hi = np.array([_num(x, 2.0) for x in p.get("hi", (0.1,) * 3)])
-        c = [
+        b_lo = np.array([_num(x, 2.0) for x in p.get("lo", (-0.1,) * 3)])
+        b_hi = np.array([_num(x, 2.0) for x in p.get("hi", (0.1,) * 3)])
+        corners = [
             np.array([x, y, z])
-            for x in (lo[0], hi[0])
-            for y in (lo[1], hi[1])
-            for z in (lo[2], hi[2])
+            for x in (b_lo[0], b_hi[0])
+            for y in (b_lo[1], b_hi[1])
+            for z in (b_lo[2], b_hi[2])
         ]
-        w = [o + R @ q for q in c]
+        w = [o + R @ q for q in corners]
         edges = [
             (0, 1),
             (0, 2),
