@@ -24,7 +24,7 @@ def wilson(successes: int, trials: int, z: float = Z95) -> tuple[float, float]:
     return (max(0.0, c - h), min(1.0, c + h))
 
 
-def _finite(xs: Sequence[float | None]) -> np.ndarray:
+def _finite(xs: Sequence[float | None] | np.ndarray) -> np.ndarray:
     a = np.array([x for x in xs if x is not None], dtype=float)
     return a[np.isfinite(a)]
 
@@ -62,8 +62,8 @@ def censored_times(records: Sequence[dict], default: float = math.nan) -> np.nda
 
 
 def ratio_interval(
-    a: Sequence[float],
-    b: Sequence[float],
+    a: Sequence[float] | np.ndarray,
+    b: Sequence[float] | np.ndarray,
     stat: str = "median",
     n_boot: int = 2000,
     seed: int = 0,

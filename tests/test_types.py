@@ -18,7 +18,10 @@ CHECKED = [
     "sctc/parse",
     "sctc/robot",
     "sctc/sim",
+    "sctc/stats.py",
+    "sctc/study",
     "sctc/tablet",
+    "sctc/users",
     "sctc/viz",
 ]
 

@@ -273,7 +273,5 @@
     <jointactuatorfrc name="arm_j5_torque" joint="arm_j5"/>
     <jointactuatorfrc name="arm_j6_torque" joint="arm_j6"/>
     <jointactuatorfrc name="arm_j7_torque" joint="arm_j7"/>
-    <force name="wrist_force" site="wrist_ft"/>
-    <torque name="wrist_torque" site="wrist_ft"/>
   </sensor>
 </mujoco>

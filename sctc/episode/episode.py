@@ -70,28 +70,49 @@ DRIVE_ACCEL = (0.6, 1.5)  # [m/s^2], [rad/s^2]: a directly driven chair ramps at
 class BaseOverride:
     """The chair driven from outside the skill: ``drive`` (forward [m/s], yaw rate [rad/s]),
     or stopped while ``hold``; ramped within :data:`DRIVE_ACCEL` from whatever the
-    whole-body law was doing, and zero on a safety trip."""
+    whole-body law was doing, and zero on a safety trip.
+
+    Its state is one array, which the compiled cycle ramps in place (``cycle.cpp``):
+    [active, now forward, now yaw rate, kept (a drive or a hold), want forward, want yaw
+    rate, applied (the last cycle's base command was this one's)].
+    """
 
     def __init__(self) -> None:
-        self.now = (0.0, 0.0)
-        self.active = False
+        self.state = np.zeros(7)
+
+    @property
+    def active(self) -> bool:
+        return bool(self.state[0] != 0.0)
+
+    @property
+    def now(self) -> tuple[float, float]:
+        return float(self.state[1]), float(self.state[2])
 
     def apply(self, out, stack, drive, hold: bool, dt: float):
-        if drive is None and not hold and not self.active:
-            return out
-        if not self.active:
-            self.now = (out.base.forward, out.base.yaw_rate)
-            self.active = True
+        s = self.state
+        keep = drive is not None or hold
         want = drive if (drive is not None and not hold) else (0.0, 0.0)
-        self.now = tuple(  # type: ignore[assignment]
-            v + max(-a * dt, min(a * dt, t - v)) for v, t, a in zip(self.now, want, DRIVE_ACCEL)
+        s[3] = 1.0 if keep else 0.0
+        s[4], s[5] = want
+        if not keep and s[0] == 0.0:
+            s[6] = 0.0
+            return out
+        if s[0] == 0.0:
+            s[1], s[2] = out.base.forward, out.base.yaw_rate
+            s[0] = 1.0
+        v0, w0 = float(s[1]), float(s[2])
+        now = (
+            v0 + max(-DRIVE_ACCEL[0] * dt, min(DRIVE_ACCEL[0] * dt, want[0] - v0)),
+            w0 + max(-DRIVE_ACCEL[1] * dt, min(DRIVE_ACCEL[1] * dt, want[1] - w0)),
         )
         if out.tripped:
-            self.now = (0.0, 0.0)
-        if drive is None and not hold and self.now == (0.0, 0.0):
-            self.active = False  # back to the whole-body law
-        stack.drive_base(*self.now)
-        return out._replace(base=BaseCommand(*self.now))
+            now = (0.0, 0.0)
+        s[1], s[2] = now
+        if not keep and now == (0.0, 0.0):
+            s[0] = 0.0  # back to the whole-body law
+        s[6] = 1.0
+        stack.drive_base(*now)
+        return out._replace(base=BaseCommand(*now))
 
 
 class EpisodeResult(NamedTuple):
@@ -403,6 +424,17 @@ class Episode:
         self._base = BaseOverride()
         self._H_chair_prev = sim.state().H_chair
         self._H_chair_last = self._H_chair_prev  # manual control: the chair the target rode
+        # manual control's cycles between the user's commands, compiled (sctc_manual_run)
+        self._manual_native = False
+        mc = self.manual_ctl
+        if self._nc is not None and mc is not None and mc.law_library is not None:
+            try:
+                self._nc.bind_override(self._base.state, DRIVE_ACCEL)
+                self._nc.override = self._override
+                self._nc.bind_manual(mc.law, mc.law_library)
+                self._manual_native = True
+            except NativeUnavailable as exc:
+                _LOG.warning("%s: manual control runs its cycles in Python", exc)
 
     # ------------------------------------------------------------------ helpers
     def _grasps_now(self, fr: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -482,6 +514,11 @@ class Episode:
             except SimulationWarning as exc:
                 self._warned(exc)
             self._sync()
+        elif n > 0 and self._manual_ok():
+            try:
+                self._manual_chunk(n)
+            except SimulationWarning as exc:
+                self._warned(exc)
         return not self.finished
 
     def _warned(self, exc: SimulationWarning) -> None:
@@ -548,6 +585,95 @@ class Episode:
             and self.params is not None
             and self._nrt.ready(self.params)
         )
+
+    # ------------------------------------------------------------------ manual, compiled
+    def _manual_ok(self) -> bool:
+        return (
+            self._manual_native
+            and not self.finished
+            and not self.hold
+            and self.renderer is None
+            and self.rerun is None
+            and self.params is not None
+            and self.params is self.manual_ctl.params()
+            and self._nc.ready(self.params)
+        )
+
+    def _manual_chunk(self, n: int) -> None:
+        """Cycles ``k .. k+n-1`` (none of them a tick) of manual control in C++: the
+        target's ride and motion, the chair's drive, the control cycle. A cycle the C++
+        hands back is finished (or run) here, and the chunk goes on while it can."""
+        nc, mc, liquid = self._nc, self.manual_ctl, self.sim.liquid
+        e = math.sqrt(sum(c * c for c in self.channels)) * self.dt
+        phase = self.phase
+        while n > 0 and not self.finished:
+            m = n
+            if liquid is not None:  # up to the liquid's next sample of the containers
+                m = min(n, 1 if liquid._parked else liquid.sub - liquid.k % liquid.sub)
+            x1 = min(1.0, max(-1.0, float(mc.law.args[3][0])))
+            flips = (x1 > 0.5 and not mc.closed) or (x1 < -0.5 and mc.closed)
+            rc, done = nc.manual_run(
+                m,
+                self.k,
+                mc.dead_until,
+                mc.mode == "fingers" and flips,
+                mc.mode == "wheelchair",
+                self.params,
+            )
+            if done:
+                pt = self.phase_time.get(phase, 0.0)
+                for _ in range(done):
+                    self.effort += e
+                    pt += self.dt
+                self.phase_time[phase] = pt
+                if liquid is not None:
+                    for _ in range(done):
+                        liquid.after_step()
+                self.k += done
+                n -= done
+                self._manual_sync()
+            if rc == 0:
+                if liquid is not None:
+                    self.sim.check_warnings()
+                continue
+            if rc == 2:  # the warning is the last completed cycle's, as in step()
+                self.k -= 1
+                self.sim.check_warnings()
+                self.k += 1
+                if not self._manual_ok():
+                    return
+                continue
+            if rc == 3:  # a live cycle would open or close the hand: Python's
+                self._manual_sync()
+                self.step()
+            else:  # rc == 1: the law ran, the safety monitor decides
+                self._manual_sync()
+                state = self.sim.state()
+                self._H_chair_prev = state.H_chair
+                out = nc.decide(self.params, phase)
+                self.effort += e
+                self._control(self.params, state, self._ch, self._trigger, self.cmd, out)
+                if not self.finished:
+                    self.k += 1
+            n -= 1
+            if not self._manual_ok():
+                return
+
+    def _override(self, out):
+        """``BaseOverride.apply`` for a cycle the compiled cycle hands back to Python."""
+        return self._base.apply(out, self.stack, self.drive, self.hold, self.dt)
+
+    def _manual_sync(self) -> None:
+        """The compiled manual cycles' state as the Python cycle would have left it."""
+        nc, mc, b = self._nc, self.manual_ctl, self._base.state
+        base = mc.law.res[1]
+        mc.base = (float(base[0]), float(base[1]))
+        self.drive = mc.base if b[3] != 0.0 else None
+        H_chair = mc.law.args[1].copy()
+        self._H_chair_last = self._H_chair_prev = H_chair
+        self.H_tar = mc.H
+        out = self.out = nc.output()  # its base: the override's, where it drove the chair
+        self.wrench = out.wrench
 
     def _native_chunk(self, n: int) -> None:
         """Cycles ``k .. k+n-1`` (none of them a tick) in C++; a cycle handed back to Python
@@ -702,12 +828,16 @@ class Episode:
         else:
             mc = self.manual_ctl
             mode0 = mc.switches
-            dH = state.H_chair @ np.linalg.inv(self._H_chair_last)
-            self._H_chair_last = state.H_chair
-            mc.ride(dH)  # the arm's target rides with the chair
+            # the arm's target rides with the chair, then the mode moves it
             self.H_tar = mc.step(
-                ch, bool(cmd.switch_mode) and not self.hold, t, state.H_chair, self.dt
+                ch,
+                bool(cmd.switch_mode) and not self.hold,
+                t,
+                state.H_chair,
+                self.dt,
+                self._H_chair_last,
             )
+            self._H_chair_last = state.H_chair
             if mc.switches != mode0:
                 rec.event(t, "mode_switch", f"manual:{mc.mode}", "")
             params = mc.params()
@@ -774,7 +904,12 @@ class Episode:
         self.phase_time[phase] = self.phase_time.get(phase, 0.0) + self.dt
         nc = self._nc
         free = self.drive is None and not self.hold and not self._base.active
-        if out is None and nc is not None and free:
+        # the compiled cycle drives the chair too where its override is bound (manual)
+        if out is None and nc is not None and (free or (self._manual_native and not self.hold)):
+            if not free:  # what BaseOverride.apply would be told, for the compiled cycle
+                b = self._base.state
+                b[3] = 0.0 if self.drive is None else 1.0
+                b[4], b[5] = self.drive or (0.0, 0.0)
             nc.step(self.H_tar, params, phase, step_on_trip=False)  # applies and steps
             out = self.out = nc.output()
             self.wrench = out.wrench

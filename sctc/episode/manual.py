@@ -4,15 +4,20 @@ wheelchair); the head switch cycles through them, and each switch costs dead tim
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
+from pathlib import Path
 
+import casadi as ca
 import numpy as np
 
+from sctc.control.compiled import Buffered, native_library
+from sctc.control.manual_law import MANUAL_CFG, build_manual
 from sctc.episode.mapping import twist
-from sctc.episode.perception import rotation
 from sctc.ir import ControllerParams, HandCommand
 
 MODES: tuple[str, ...] = ("translation", "rotation", "fingers", "wheelchair")
+_LIVE, _RIDE, _DT = (MANUAL_CFG.index(n) for n in ("live", "ride", "dt"))
 
 
 @dataclass(frozen=True)
@@ -64,14 +69,32 @@ class ManualControl:
     Translation moves the target in the wheelchair frame (x1 forward, x2 left, x3 up);
     rotation turns it about the end-effector's own point, axes of the wheelchair frame;
     fingers: x1 > 0.5 closes the hand, x1 < -0.5 opens it; wheelchair: x1 drives forward,
-    x2 turns left. The target rides with the chair (:meth:`ride`).
+    x2 turns left. The target rides with the chair. Each cycle is one call of the compiled
+    ``sctc_manual`` (``sctc.control.manual_law``), the function the compiled manual cycle
+    runs too; ``law`` is it with its buffers (``H`` is its target input).
     """
 
     def __init__(
-        self, H_start: np.ndarray, cfg: ManualConfig = ManualConfig(), closed: bool = False
+        self,
+        H_start: np.ndarray,
+        cfg: ManualConfig = ManualConfig(),
+        closed: bool = False,
+        compiled: bool = True,
     ) -> None:
         self.cfg = cfg
-        self.H = np.array(H_start, dtype=float)
+        fn, self.law_library = manual_law(compiled)
+        self.law = Buffered(fn)
+        a = self.law.args
+        self.H = a[0]  # the target (4x4 world), the law's input, updated in place
+        self.H[:] = np.asarray(H_start, dtype=float)
+        c = a[4]
+        for name, value in (
+            ("linear_rate", cfg.linear_rate),
+            ("angular_rate", cfg.angular_rate),
+            ("drive_rate", cfg.drive_rate),
+            ("yaw_rate", cfg.yaw_rate),
+        ):
+            c[MANUAL_CFG.index(name)] = value
         self.mode_index = 0
         self.switches = 0
         self.dead_until = -1.0
@@ -79,10 +102,16 @@ class ManualControl:
         self.base = (0.0, 0.0)  # the chair's (forward [m/s], yaw rate [rad/s])
         self._prev_switch = False
         self._params: dict[bool, ControllerParams] = {}
+        self._set_mode()
 
     @property
     def mode(self) -> str:
         return MODES[self.mode_index]
+
+    def _set_mode(self) -> None:
+        c = self.law.args[4]
+        for m in ("translation", "rotation", "wheelchair"):
+            c[MANUAL_CFG.index(m)] = 1.0 if self.mode == m else 0.0
 
     def params(self) -> ControllerParams:
         """Controller parameters for the current hand state (cached)."""
@@ -109,40 +138,60 @@ class ManualControl:
             out[5, 1] = self.cfg.yaw_rate
         return out
 
-    def ride(self, dH: np.ndarray) -> None:
-        """The chair moved by ``dH`` (world, 4x4): the arm's target moves with it."""
-        self.H = dH @ self.H
-
     def step(
-        self, channels: tuple[float, ...], switch: bool, t: float, H_chair: np.ndarray, dt: float
+        self,
+        channels: tuple[float, ...],
+        switch: bool,
+        t: float,
+        H_chair: np.ndarray,
+        dt: float,
+        H_chair_prev: np.ndarray | None = None,
     ) -> np.ndarray:
-        """Advance one cycle of ``dt`` [s] at time ``t`` [s]; returns the target (4x4)."""
+        """Advance one cycle of ``dt`` [s] at time ``t`` [s]; returns the target (4x4).
+        With ``H_chair_prev`` (the chair one cycle ago, 4x4 world) the target first rides
+        with the chair's motion since."""
         rising = switch and not self._prev_switch
         self._prev_switch = switch
         self.base = (0.0, 0.0)
-        if t < self.dead_until:
-            return self.H
-        if rising:
+        live = not (t < self.dead_until) and not rising
+        if rising and not t < self.dead_until:
             self.mode_index = (self.mode_index + 1) % len(MODES)
             self.switches += 1
             self.dead_until = t + self.cfg.switch_dead_time
-            return self.H
-        u = np.clip(np.asarray(channels[:3], dtype=float), -1.0, 1.0)
-        R = H_chair[:3, :3]
-        if self.mode == "translation":
-            self.H[:3, 3] += R @ u * (self.cfg.linear_rate * dt)
-        elif self.mode == "rotation":
-            w = R @ u * (self.cfg.angular_rate * dt)
-            a = float(np.linalg.norm(w))
-            if a > 0.0:
-                self.H[:3, :3] = rotation(w / a, a) @ self.H[:3, :3]
-        elif self.mode == "wheelchair":
-            self.base = (float(u[0]) * self.cfg.drive_rate, float(u[1]) * self.cfg.yaw_rate)
-        elif u[0] > 0.5:
-            self.closed = True
-        elif u[0] < -0.5:
-            self.closed = False
+            self._set_mode()
+        a = self.law.args
+        a[1][:] = H_chair
+        if H_chair_prev is not None:
+            a[2][:] = H_chair_prev
+        c = a[4]
+        c[_LIVE] = 1.0 if live else 0.0
+        c[_RIDE] = 0.0 if H_chair_prev is None else 1.0
+        c[_DT] = dt
+        u = a[3]
+        u[:] = 0.0
+        n = min(3, len(channels))
+        u[:n] = channels[:n]
+        Hn, base = self.law()
+        self.H[:] = Hn
+        if live:
+            if self.mode == "wheelchair":
+                self.base = (float(base[0]), float(base[1]))
+            elif self.mode == "fingers":
+                x1 = min(1.0, max(-1.0, float(u[0])))
+                if x1 > 0.5:
+                    self.closed = True
+                elif x1 < -0.5:
+                    self.closed = False
         return self.H
 
 
-__all__ = ["MODES", "ManualConfig", "ManualControl", "from_skill", "twist"]
+@functools.lru_cache(maxsize=2)
+def manual_law(compiled: bool = True) -> tuple[ca.Function, Path | None]:
+    """``sctc_manual`` (compiled to C where a C compiler is found) and its shared library
+    (None: interpreted), built once per process."""
+    fn = build_manual()
+    lib = native_library(fn) if compiled else None
+    return (fn if lib is None else ca.external(fn.name(), str(lib))), lib
+
+
+__all__ = ["MODES", "ManualConfig", "ManualControl", "from_skill", "manual_law", "twist"]

@@ -126,12 +126,14 @@ class OffsetPast:
                 raise ValueError(f"the scene has no frame `{site}`")
 
     def value(self, sim: Simulation) -> float:
-        return self.value_in(sim.frames())
+        return self._offset(sim.frame(self.ref), sim.frame(self.of))
 
     def value_in(self, f: dict[str, np.ndarray]) -> float:
         """The offset [m] in the frames ``f`` (``Simulation.frames()``)."""
-        H, p = f[self.ref], f[self.of][:3, 3]
-        return float((p - H[:3, 3]) @ H[:3, AXES[self.axis]])
+        return self._offset(f[self.ref], f[self.of])
+
+    def _offset(self, H: np.ndarray, of: np.ndarray) -> float:
+        return float((of[:3, 3] - H[:3, 3]) @ H[:3, AXES[self.axis]])
 
     def progress(self, sim: Simulation) -> float:
         return float(np.clip(1.0 + (self.value(sim) - self.at_least) / self.scale, 0.0, 1.0))
@@ -161,12 +163,11 @@ class Reached:
 
     def value(self, sim: Simulation) -> float:
         """The distance [m]."""
-        f = sim.frames()
-        return float(np.linalg.norm(f[self.of][:3, 3] - f[self.to][:3, 3]))
+        return float(np.linalg.norm(sim.frame(self.of)[:3, 3] - sim.frame(self.to)[:3, 3]))
 
     def tilt(self, sim: Simulation) -> float:
         """The angle [rad] of ``of``'s z axis from the world's vertical."""
-        z = sim.frames()[self.of][:3, 2]
+        z = sim.frame(self.of)[:3, 2]
         return float(math.acos(max(-1.0, min(1.0, float(z[2])))))
 
     def progress(self, sim: Simulation) -> float:

@@ -208,6 +208,14 @@ def _open(path: Path) -> ctypes.CDLL:
     dll.sctc_cycle_step.argtypes = [vp, ctypes.c_double, ctypes.c_int, ctypes.c_double, vp]
     dll.sctc_cycle_error.restype = ctypes.c_char_p
     dll.sctc_cycle_error.argtypes = [vp]
+    d = ctypes.c_double
+    dll.sctc_cycle_set_override.restype = None
+    dll.sctc_cycle_set_override.argtypes = [vp, vp, d, d, d]
+    dll.sctc_cycle_set_manual.restype = ctypes.c_int
+    dll.sctc_cycle_set_manual.argtypes = [vp, vp, vp, dp, dp]
+    i = ctypes.c_int
+    dll.sctc_manual_run.restype = i
+    dll.sctc_manual_run.argtypes = [vp, i, ctypes.c_longlong, d, i, i, i, d, i, d, vp]
     return dll
 
 

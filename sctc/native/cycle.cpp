@@ -78,12 +78,21 @@ struct Cycle {
   pinocchio::Data::Matrix6x J;
   Bound law, obs;
   // the law's and the observer's bound arrays, by role (numpy-owned, row-major)
-  double *l_H, *l_J, *l_v, *l_IP, *l_ipv, *l_q, *l_g, *l_HC, *l_wb;
+  double *l_H, *l_J, *l_v, *l_IP, *l_ipv, *l_HT, *l_q, *l_g, *l_HC, *l_wb;
   double *r_tau, *r_IP, *r_ipv, *r_base, *r_htau;
   double *o_M, *o_Mp, *o_tau, *o_nle, *o_state;
   double *s_state, *s_F;
   double *hand_now, *hand_goal, *l_hand;  // the stack's ramped hand targets, goal [rad]
   const double* weight;  // the held object's weight [N]: the safety force is net of it
+  // the chair driven from outside the whole-body law (BaseOverride in sctc.episode):
+  // [active, now_v, now_w, keep, want_v, want_w, applied], numpy-owned; null: never
+  double* ovr = nullptr;
+  double ovr_acc[2] = {0.0, 0.0};  // [m/s^2], [rad/s^2]
+  double dt = 0.0;  // [s]
+  // manual control's law (sctc.control.manual_law) and its bound arrays
+  Bound man;
+  double *m_H = nullptr, *m_HC = nullptr, *m_HCp = nullptr, *m_u = nullptr, *m_cfg = nullptr;
+  double *m_Hn = nullptr, *m_base = nullptr;
   std::string error;
 };
 
@@ -160,6 +169,7 @@ void* sctc_cycle_new(const char* model_text, const mjModel* m, mjData* d, int tc
   c->l_v = law_in[2];
   c->l_IP = law_in[3];
   c->l_ipv = law_in[4];
+  c->l_HT = law_in[5];
   c->l_q = law_in[7];
   c->l_g = law_in[9];
   c->l_HC = law_in[11];
@@ -269,14 +279,37 @@ static int step(Cycle& c, double threshold, int busy, double ramp, double* force
   const double force = std::sqrt(fx * fx + fy * fy + fz * fz);
   *force_out = force;
   if (busy != 0 || force > threshold) return 1;
+  // ---- the chair driven from outside (BaseOverride.apply): ramped toward the drive
+  double fwd = c.r_base[0], turn = c.r_base[1];
+  if (c.ovr != nullptr) {
+    double* o = c.ovr;
+    const bool keep = o[3] != 0.0;
+    o[6] = 0.0;
+    if (keep || o[0] != 0.0) {
+      if (o[0] == 0.0) {
+        o[1] = fwd;
+        o[2] = turn;
+        o[0] = 1.0;
+      }
+      for (int i = 0; i < 2; ++i) {
+        const double lim = c.ovr_acc[i] * c.dt;
+        o[1 + i] = o[1 + i] + std::fmax(-lim, std::fmin(lim, o[4 + i] - o[1 + i]));
+      }
+      if (!keep && o[1] == 0.0 && o[2] == 0.0) o[0] = 0.0;  // back to the whole-body law
+      o[6] = 1.0;
+      fwd = o[1];
+      turn = o[2];
+      c.l_wb[c.prev_v] = fwd;
+      c.l_wb[c.prev_w] = turn;
+    }
+  }
   // ---- actuators (Simulation.apply, Simulation.drive)
   for (int i = 0; i < kArm; ++i) d->ctrl[c.arm_act[i]] = c.r_tau[i];
   for (int i = 0; i < kHand; ++i) d->ctrl[c.hand_act[i]] = c.r_htau[i];
   const double yaw = d->qpos[c.yaw_adr];
-  const double fwd = c.r_base[0];
   d->ctrl[c.base_act[0]] = fwd * std::cos(yaw);
   d->ctrl[c.base_act[1]] = fwd * std::sin(yaw);
-  d->ctrl[c.base_act[2]] = c.r_base[1];
+  d->ctrl[c.base_act[2]] = turn;
   // ---- physics (Simulation.step)
   mj_step(m, d);
   for (int i = 0; i < mjNWARNING; ++i) {
@@ -298,5 +331,99 @@ int sctc_cycle_step(void* handle, double threshold, int busy, double ramp, doubl
 }
 
 const char* sctc_cycle_error(void* handle) { return static_cast<Cycle*>(handle)->error.c_str(); }
+
+// The chair's external drive (BaseOverride): its state array (6, see Cycle::ovr), the ramp's
+// accelerations [m/s^2, rad/s^2] and the cycle's dt [s].
+void sctc_cycle_set_override(void* handle, double* ovr, double acc_v, double acc_w, double dt) {
+  Cycle& c = *static_cast<Cycle*>(handle);
+  c.ovr = ovr;
+  c.ovr_acc[0] = acc_v;
+  c.ovr_acc[1] = acc_w;
+  c.dt = dt;
+}
+
+// Manual control's law (sctc_manual and its _work, the arrays bound to its inputs
+// Ht, HCt, HCpt, u, cfg and outputs Hn, base). Returns 0, or -1 if the signature differs.
+int sctc_cycle_set_manual(void* handle, void* fn, void* work, double* const* in,
+                          double* const* out) {
+  Cycle& c = *static_cast<Cycle*>(handle);
+  if (!c.man.init(reinterpret_cast<CasadiFn>(fn), reinterpret_cast<CasadiWork>(work), in, 5,
+                  out, 2)) {
+    return -1;
+  }
+  c.m_H = in[0];
+  c.m_HC = in[1];
+  c.m_HCp = in[2];
+  c.m_u = in[3];
+  c.m_cfg = in[4];
+  c.m_Hn = out[0];
+  c.m_base = out[1];
+  return 0;
+}
+
+// Up to ``n`` cycles of manual control (the episode's manual cycle between the user's
+// commands, whose channels are in the law's ``u``): the chair's pose read, the target
+// ridden and moved (sctc_manual), the chair driven in the wheelchair mode (or while the
+// drive ramps out), then the control cycle. ``k0``: the first cycle's index (its time is
+// k0 * dt), ``dead_until`` [s]: the mode switch's dead time, ``live`` and ``stop_live``:
+// cfg's index of ``live``, and whether a live cycle must return to Python (the fingers
+// would change), ``wheelchair``: the mode drives the chair. ``S`` receives [cycles done,
+// the last cycle's force [N], hand ramping]. Returns 0 (all done), 3 (the next cycle is
+// Python's: live with ``stop_live``), 1 (the last cycle's safety check needs Python: its
+// law ran, nothing applied), 2 (the last cycle completed, MuJoCo warned), or < 0.
+int sctc_manual_run(void* handle, int n, long long k0, double dead_until, int live,
+                    int stop_live, int wheelchair, double threshold, int busy, double ramp,
+                    double* S) {
+  Cycle& c = *static_cast<Cycle*>(handle);
+  S[0] = 0.0;
+  try {
+    if (c.man.fn == nullptr || c.ovr == nullptr) {
+      c.error = "the manual law or the chair's override is not set";
+      return -2;
+    }
+    const mjData* d = c.d;
+    for (int k = 0; k < n; ++k) {
+      const double t = static_cast<double>(k0 + k) * c.dt;
+      const bool is_live = !(t < dead_until);
+      if (is_live && stop_live != 0) return 3;
+      // ---- the chair now, and the chair the target rode last
+      std::memcpy(c.m_HCp, c.m_HC, 16 * sizeof(double));
+      const mjtNum* xp = d->site_xpos + 3 * c.chair_site;
+      const mjtNum* xm = d->site_xmat + 9 * c.chair_site;
+      for (int r = 0; r < 3; ++r) {
+        for (int j = 0; j < 3; ++j) c.m_HC[4 * r + j] = xm[3 * r + j];
+        c.m_HC[4 * r + 3] = xp[r];
+      }
+      c.m_HC[12] = c.m_HC[13] = c.m_HC[14] = 0.0;
+      c.m_HC[15] = 1.0;
+      c.m_cfg[live] = is_live ? 1.0 : 0.0;
+      if (c.man() != 0) return -1;
+      std::memcpy(c.m_H, c.m_Hn, 16 * sizeof(double));
+      std::memcpy(c.l_HT, c.m_H, 16 * sizeof(double));  // the law's target
+      // ---- the drive: the wheelchair mode's command, or the ramp out of one
+      const bool driving = wheelchair != 0 || c.ovr[0] != 0.0;
+      c.ovr[3] = driving ? 1.0 : 0.0;
+      c.ovr[4] = driving ? c.m_base[0] : 0.0;
+      c.ovr[5] = driving ? c.m_base[1] : 0.0;
+      const bool ramping = S[2] != 0.0;
+      const int rc = step(c, threshold, busy, ramping ? ramp : 0.0, &S[1]);
+      if (ramping) {
+        bool equal = true;
+        for (int i = 0; i < kHand; ++i) equal = equal && c.hand_now[i] == c.hand_goal[i];
+        S[2] = equal ? 0.0 : 1.0;
+      }
+      if (rc == 1) return 1;
+      if (rc < 0) return rc;
+      S[0] += 1.0;
+      if (rc == 2) return 2;
+    }
+    return 0;
+  } catch (const std::exception& exc) {
+    c.error = exc.what();
+  } catch (...) {
+    c.error = "unknown error";
+  }
+  return -2;
+}
 
 }  // extern "C"

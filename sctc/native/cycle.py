@@ -17,11 +17,14 @@ from __future__ import annotations
 
 import ctypes
 import logging
+from collections.abc import Callable
+from pathlib import Path
 
 import mujoco
 import numpy as np
 
-from sctc.control.compiled import WB
+from sctc.control.compiled import WB, Buffered
+from sctc.control.manual_law import MANUAL_CFG
 from sctc.control.stack import ControllerStack, StackOutput
 from sctc.control.whole_body import BaseCommand
 from sctc.ir import ControllerParams
@@ -50,6 +53,7 @@ LAW_INPUTS = (
     "hand_lim",
 )
 OBSERVER_INPUTS = ("Mt", "Mpt", "v", "tau", "nle", "state", "Jt")
+_MANUAL_LIVE = MANUAL_CFG.index("live")
 
 
 def _symbol(so: ctypes.CDLL, name: str) -> ctypes.c_void_p:
@@ -150,6 +154,78 @@ class NativeCycle:
         self.native_cycles = 0
         self.python_cycles = 0
         self._step_on_trip = True
+        self._ovr: np.ndarray | None = None  # the chair's override state (bind_override)
+        # the override of a cycle this finishes in Python (BaseOverride.apply, bound)
+        self.override: Callable[[StackOutput], StackOutput] | None = None
+
+    def bind_override(self, state: np.ndarray, accel: tuple[float, float]) -> None:
+        """The chair's external drive: ``state``, ``BaseOverride``'s array, which the
+        compiled cycle ramps in place, within ``accel`` ([m/s^2], [rad/s^2]). Set
+        :attr:`override` too, for the cycles Python finishes."""
+        if state.shape != (7,) or not state.flags["C_CONTIGUOUS"] or state.dtype != np.float64:
+            raise ValueError("the override's state must be a C-contiguous float64 array of 7")
+        self._ovr = state
+        self._dll.sctc_cycle_set_override(
+            self._handle, state.ctypes.data, float(accel[0]), float(accel[1]), self.stack.dt
+        )
+
+    def bind_manual(self, law: Buffered, library: Path) -> None:
+        """Manual control's compiled law (``sctc_manual`` in ``library``, its buffers
+        ``law``), for :meth:`manual_run`."""
+        try:
+            so = ctypes.CDLL(str(library))
+        except OSError as exc:
+            raise NativeUnavailable(f"loading the manual law failed: {exc}") from exc
+        ins, outs = _ptrs(law.args), _ptrs(law.res)
+        self._keep += [so, ins, outs]
+        fn, work = _symbol(so, "sctc_manual"), _symbol(so, "sctc_manual_work")
+        if self._dll.sctc_cycle_set_manual(self._handle, fn, work, ins, outs) != 0:
+            raise NativeUnavailable("the manual law does not have the expected signature")
+        self._manual_law = law
+        self._mS = np.zeros(3)
+
+    def ready(self, params: ControllerParams) -> bool:
+        """True if the next cycle can run compiled with ``params`` (as :meth:`step` would)."""
+        st = self.stack
+        if params is not st._params or st._obs_fresh:
+            return False
+        b = params.whole_body
+        return st._heading is not None or not (b.enabled and b.hold_heading)
+
+    def manual_run(
+        self,
+        n: int,
+        k0: int,
+        dead_until: float,
+        stop_live: bool,
+        wheelchair: bool,
+        params: ControllerParams,
+    ) -> tuple[int, int]:
+        """Up to ``n`` cycles of manual control from cycle ``k0`` (``sctc_manual_run``):
+        (return code, cycles done). Needs :meth:`bind_override` and :meth:`bind_manual`."""
+        st, S = self.stack, self._mS
+        S[2] = 1.0 if st._hand_ramping else 0.0
+        rc = self._dll.sctc_manual_run(
+            self._handle,
+            n,
+            k0,
+            dead_until,
+            _MANUAL_LIVE,
+            1 if stop_live else 0,
+            1 if wheelchair else 0,
+            params.safety_force,
+            0 if st.safety.idle else 1,
+            self._ramp,
+            S.ctypes.data,
+        )
+        st._hand_ramping = S[2] != 0.0
+        done = int(S[0])
+        self.native_cycles += done
+        if done or rc == 1:
+            self._last = None
+        if rc < 0:
+            raise self._error(rc)
+        return rc, done
 
     def __del__(self) -> None:
         handle = getattr(self, "_handle", None)
@@ -206,6 +282,8 @@ class NativeCycle:
     def _python(self, H_tar: np.ndarray, params: ControllerParams, phase: str) -> None:
         sim, st = self.sim, self.stack
         out = st.step(H_tar, params, sim.state(), phase)
+        if self.override is not None:
+            out = self.override(out)
         self._last = out
         self.python_cycles += 1
         if out.tripped and not self._step_on_trip:
@@ -240,6 +318,8 @@ class NativeCycle:
     def _safety(self, params: ControllerParams, phase: str) -> None:
         sim = self.sim
         out = self.decide(params, phase)
+        if self.override is not None:
+            out = self.override(out)
         self._last = out
         self.python_cycles += 1
         if out.tripped and not self._step_on_trip:
@@ -254,6 +334,9 @@ class NativeCycle:
         st = self.stack
         law, obs = st._law, st._obs
         tau, IPn, _, base, htau, _ = law.res
+        b = self._ovr
+        if b is not None and b[6] != 0.0:  # the compiled cycle drove the chair
+            base = b[1:3]
         return StackOutput(
             tau.copy(),
             BaseCommand(float(base[0]), float(base[1])),

@@ -7,7 +7,7 @@ from sctc.sim.contacts import hand_contacts, is_grasped, is_held
 from sctc.sim.frames import frame_poses, site_pose, wheelchair_pose
 from sctc.sim.robot import robot_index
 from sctc.sim.scene import Scene, load_scene
-from sctc.sim.simulation import Simulation, SimulationWarning, WristWrench
+from sctc.sim.simulation import Simulation, SimulationWarning
 
 __all__ = [
     "ARM_JOINTS",
@@ -18,7 +18,6 @@ __all__ = [
     "Scene",
     "Simulation",
     "SimulationWarning",
-    "WristWrench",
     "edan_xml",
     "frame_poses",
     "hand_contacts",

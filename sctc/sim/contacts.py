@@ -59,8 +59,9 @@ def hand_contacts(model: mujoco.MjModel, data: mujoco.MjData, instance: str) -> 
     g = data.contact.geom[:n]
     g1, g2 = g[:, 0], g[:, 1]
     p1, p2 = tab.part_of_geom[g1], tab.part_of_geom[g2]
-    hit = np.concatenate([p2[in_obj[g1] & (p2 >= 0)], p1[in_obj[g2] & (p1 >= 0)]])
-    return {tab.names[i] for i in np.unique(hit)}
+    hit = set(p2[in_obj[g1] & (p2 >= 0)].tolist())
+    hit.update(p1[in_obj[g2] & (p1 >= 0)].tolist())
+    return {tab.names[i] for i in hit}
 
 
 def is_grasped(model: mujoco.MjModel, data: mujoco.MjData, instance: str) -> bool:

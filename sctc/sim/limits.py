@@ -57,6 +57,11 @@ class JointLimitWatch:
 
     def update(self, qpos: np.ndarray) -> tuple[list[AtLimit], list[AtLimit]]:
         """The joints that reached a stop and those that left one since the last call."""
+        q = qpos[self._adr]
+        if not self._at and bool(
+            ((q > self._lo + RELEASE) & (q < self._hi - RELEASE)).all()
+        ):  # the common case: nowhere near a stop, nor at one before
+            return [], []
         now = {a.joint: a for a in self.at_limit(qpos)}
         held = {a.joint for a in self.at_limit(qpos, RELEASE)}
         reached = [a for j, a in now.items() if j not in self._at]

@@ -31,8 +31,6 @@ class RobotIndex(NamedTuple):
     arm_act: np.ndarray  # actuators of the 7 arm joints
     hand_act: np.ndarray  # actuators of HAND_ACTUATED
     arm_torque_sensor: np.ndarray  # sensordata address of each arm joint torque sensor
-    wrist_force_sensor: int  # sensordata address of the wrist force (3) then torque (3)
-    wrist_torque_sensor: int
     tcp_site: int
     flange_site: int
     chair_site: int
@@ -73,8 +71,6 @@ def robot_index(model: mujoco.MjModel) -> RobotIndex:
         arm_act=np.array([aid(n) for n in ARM_JOINTS]),
         hand_act=np.array([aid(n) for n in HAND_ACTUATED]),
         arm_torque_sensor=np.array([sid(f"{n}_torque") for n in ARM_JOINTS]),
-        wrist_force_sensor=sid("wrist_force"),
-        wrist_torque_sensor=sid("wrist_torque"),
         tcp_site=site(TCP_SITE),
         flange_site=site(FLANGE_SITE),
         chair_site=site(CHAIR_SITE),

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, NamedTuple
+from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
@@ -24,11 +24,6 @@ _WARNINGS = {int(v): k for k, v in mujoco.mjtWarning.__members__.items() if k !=
 
 class SimulationWarning(SctcError, RuntimeError):
     """MuJoCo raised a warning (instability, too many contacts, ...)."""
-
-
-class WristWrench(NamedTuple):
-    force: np.ndarray  # (3,) [N] in the wrist sensor frame
-    torque: np.ndarray  # (3,) [N*m]
 
 
 class Simulation:
@@ -54,6 +49,7 @@ class Simulation:
         self._yaw_adr = int(ix.qpos[2])
         self._warn = d.warning.number  # a view: MuJoCo's warning counters
         self._no_warning = bytes(self._warn.nbytes)  # comparing bytes: 0.15 us, .any(): 0.75
+        self._frame_ids: dict[str, int] = {}  # frame name -> site id (``frame``)
         self.liquid = (
             LiquidCosim(scene.liquid, self.model, self.data) if scene.liquid is not None else None
         )
@@ -75,11 +71,6 @@ class Simulation:
         H[:3, :3] = self._chair_xmat
         H[:3, 3] = self._chair_xpos
         return RobotState(self.data.time, self._qpos.take(ix.qpos), self._qvel.take(ix.dof), tau, H)
-
-    def wrist_wrench(self) -> WristWrench:
-        s, ix = self.data.sensordata, self.index
-        f, t = ix.wrist_force_sensor, ix.wrist_torque_sensor
-        return WristWrench(s[f : f + 3].copy(), s[t : t + 3].copy())
 
     def apply(self, out: StackOutput) -> None:
         """Write arm and hand torques and the base command into ``data.ctrl``."""
@@ -117,6 +108,18 @@ class Simulation:
     def frames(self) -> dict[str, np.ndarray]:
         """World poses (4x4) of every ``<instance>.<frame>`` site."""
         return frame_poses(self.model, self.data)
+
+    def frame(self, name: str) -> np.ndarray:
+        """World pose (4x4) of the ``<instance>.<frame>`` site ``name`` (as in
+        :meth:`frames`, one site read); ``KeyError`` if the scene has no such frame."""
+        ids = self._frame_ids
+        sid = ids.get(name)
+        if sid is None:
+            sid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, name)
+            if sid < 0 or "." not in name:
+                raise KeyError(name)
+            ids[name] = sid
+        return site_pose(self.model, self.data, sid)
 
     def tcp_pose(self) -> np.ndarray:
         return site_pose(self.model, self.data, self.index.tcp_site)

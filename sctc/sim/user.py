@@ -108,27 +108,33 @@ class KeepOut:
         collides = (model.geom_contype != 0) | (model.geom_conaffinity != 0)
         self.geoms = np.flatnonzero(in_arm[model.geom_bodyid] & collides)
         self._rb = model.geom_rbound[self.geoms]
+        v = self.volumes
+        capsule = model.geom_type[v] == mujoco.mjtGeom.mjGEOM_CAPSULE
+        self._half = np.where(capsule, model.geom_size[v, 1], 0.0)[:, None]  # (2, 1) [m]
+        self._radius = model.geom_size[v, 0][:, None]  # (2, 1) [m]
+        self._names = [model.geom(int(g)).name[len("user_") :] for g in v]
 
     def check(self, data: mujoco.MjData) -> Intrusion | None:
         """The deepest intrusion now, or None (positions from the last ``mj_forward`` or
         ``mj_step``)."""
-        m = self.model
+        m, vols = self.model, self.volumes
+        # a lower bound of each geom's distance: its bounding sphere to each volume's axis
+        gpos = data.geom_xpos[self.geoms]  # (G, 3)
+        axes = data.geom_xmat[vols][:, 2::3]  # (2, 3): each volume's z axis
+        rel = gpos[None, :, :] - data.geom_xpos[vols][:, None, :]  # (2, G, 3)
+        along = np.clip(np.einsum("vgk,vk->vg", rel, axes), -self._half, self._half)
+        perp = rel - along[:, :, None] * axes[:, None, :]
+        gap = np.sqrt(np.einsum("vgk,vgk->vg", perp, perp)) - self._radius
+        near = gap < self._rb
+        if not near.any():
+            return None
         worst: Intrusion | None = None
-        gpos = data.geom_xpos[self.geoms]
-        for v in self.volumes:
-            # a lower bound of each geom's distance: its bounding sphere to the volume's axis
-            c = data.geom_xpos[v]
-            half = m.geom_size[v, 1] if m.geom_type[v] == mujoco.mjtGeom.mjGEOM_CAPSULE else 0.0
-            axis = data.geom_xmat[v].reshape(3, 3)[:, 2]
-            rel = gpos - c
-            along = np.clip(rel @ axis, -half, half)
-            gap = np.linalg.norm(rel - along[:, None] * axis, axis=1) - m.geom_size[v, 0]
-            near = gap < self._rb
-            for g in self.geoms[near]:
-                d = mujoco.mj_geomDistance(m, data, int(g), int(v), 0.05, None)
-                if d < 0.0 and (worst is None or -d > worst.depth):
-                    body = m.body(m.geom_bodyid[g]).name
-                    worst = Intrusion(body, m.geom(v).name[len("user_") :], -d)
+        for i, j in zip(*np.nonzero(near)):
+            g, v = int(self.geoms[j]), int(vols[i])
+            d = mujoco.mj_geomDistance(m, data, g, v, 0.05, None)
+            if d < 0.0 and (worst is None or -d > worst.depth):
+                body = m.body(m.geom_bodyid[g]).name
+                worst = Intrusion(body, self._names[i], -d)
         return worst
 
     def head_distance(self, data: mujoco.MjData, point: np.ndarray) -> float:

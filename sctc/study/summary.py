@@ -6,6 +6,9 @@ per task and profile, manual against shared control as ratios with bootstrap int
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+
+import numpy as np
 
 from sctc.stats import censored_times, median_iqr, ratio_interval, wilson
 
@@ -38,7 +41,7 @@ def summarize(records: list[dict]) -> dict:
             by_phase[key] = by_phase.get(key, 0) + 1
     lo, hi = wilson(k, n)
     mi = median_iqr([r["time_s"] for r in ok])
-    all_t = censored_times(records) if n else []
+    all_t: Sequence[float] | np.ndarray = censored_times(records) if n else []
     ma = median_iqr(list(all_t))
     out = {
         "trials": n,

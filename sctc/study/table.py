@@ -44,7 +44,7 @@ def _t(s: dict) -> str:
 
 def rows(result: dict, by_profile: bool = True) -> list[tuple[str, ...]]:
     """The table's rows: one per task, control and (``by_profile``) profile."""
-    out = []
+    out: list[tuple[str, ...]] = []
     for task, by_control in result["tasks"].items():
         for control in CONTROLS:
             s = by_control.get(control)

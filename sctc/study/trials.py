@@ -88,6 +88,7 @@ def plan(
             f"unknown profile(s) {bad}: use {sorted(PROFILES)}, each with an optional "
             f"@level ({', '.join(EXPERIENCES)})"
         )
+    pe = (pose_error[0], pose_error[1])
     out = []
     for task in tasks:
         for control in controls:
@@ -97,7 +98,7 @@ def plan(
                     if out_dir is not None:
                         d = str(Path(out_dir) / task / control / prof / f"seed{seed + i}")
                     out.append(
-                        Trial(task, control, prof, seed + i, max_time_s, d, tuple(pose_error), vary)
+                        Trial(task, control, prof, seed + i, max_time_s, d, pe, vary)
                     )
     return out
 
@@ -123,22 +124,23 @@ def run_trial(trial: Trial) -> dict:
     """Run one trial (in whichever process); never raises: failures come back as
     ``reason="error"`` with the message."""
     from sctc.episode import run_episode
+    from sctc.episode.config import EpisodeConfig
     from sctc.users import make_user
 
     rec = dict(trial._asdict())
     rec["pose_error"] = list(trial.pose_error)
     try:
         user = make_user(trial.profile, trial.seed)
-        kw = dict(
+        cfg = EpisodeConfig(
             max_time_s=trial.max_time_s,
             pose_error=trial.pose_error,
             vary_seed=trial.seed if trial.vary else None,
         )
         if trial.out_dir is None:
             with tempfile.TemporaryDirectory(prefix="sctc-study-") as d:
-                res = run_episode(trial.task, user, trial.control, trial.seed, d, **kw)
+                res = run_episode(trial.task, user, trial.control, trial.seed, d, cfg)
         else:
-            res = run_episode(trial.task, user, trial.control, trial.seed, trial.out_dir, **kw)
+            res = run_episode(trial.task, user, trial.control, trial.seed, trial.out_dir, cfg)
         m = res.metrics
         rec.update(
             success=bool(res.success),

@@ -29,10 +29,18 @@ def instance_with(frames: Mapping[str, np.ndarray], suffix: str, exclude: tuple 
     raise KeyError(f"no visible frame '<instance>.{suffix}'; visible: {sorted(frames)}")
 
 
+def cross3(a, b) -> np.ndarray:
+    """``a x b`` of two 3-vectors: ``np.cross``'s products and differences, to the last bit,
+    without its ~20 us of axis handling."""
+    a0, a1, a2 = float(a[0]), float(a[1]), float(a[2])
+    b0, b1, b2 = float(b[0]), float(b[1]), float(b[2])
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def ee_twist(point: np.ndarray, v: np.ndarray, w: np.ndarray, p_ee: np.ndarray) -> np.ndarray:
     """End-effector twist [m/s, rad/s] (world frame, at ``p_ee``) that moves ``point`` [m] at
     ``v`` [m/s] while rotating at ``w`` [rad/s]: v_ee = v + w x (p_ee - point)."""
-    return np.concatenate([v + np.cross(w, p_ee - point), w])
+    return np.concatenate([v + cross3(w, p_ee - point), w])
 
 
 def channels_for(

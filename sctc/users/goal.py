@@ -30,7 +30,7 @@ import zlib
 import numpy as np
 
 from sctc.runtime.se3 import euler_of, euler_pose
-from sctc.users.geometry import saturate
+from sctc.users.geometry import cross3, saturate
 from sctc.users.intents import Intent, Z, hand, lag
 
 AXES = {"x": 0, "y": 1, "z": 2}
@@ -123,7 +123,7 @@ class View:
             n = float(np.linalg.norm(x))
             x = x / n if n > 1e-9 else up[:3, 0]
             H = np.eye(4)
-            H[:3, 0], H[:3, 1], H[:3, 2], H[:3, 3] = x, np.cross(z, x), z, body[:3, 3]
+            H[:3, 0], H[:3, 1], H[:3, 2], H[:3, 3] = x, cross3(z, x), z, body[:3, 3]
             return H
         return None
 
@@ -343,7 +343,7 @@ class GoalIntent:
         """Hand velocity [m/s] that brings outcome ``o`` on: a joint opened, a frame passed."""
         d = np.asarray(o.get("direction") or (0.0, 0.0, 0.0), float)
         if o["kind"] == "joint" and o.get("type") == "hinge":
-            d = np.cross(np.asarray(o["axis"], float), p - np.asarray(o["anchor"], float))
+            d = cross3(np.asarray(o["axis"], float), p - np.asarray(o["anchor"], float))
         n = float(np.linalg.norm(d))
         return d / n * self.speed if n > 1e-9 else Z
 

@@ -25,13 +25,17 @@ of its own fingers; the plan is its own, never the episode's.
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
 from sctc.users.geometry import channels_for, ee_twist, rotation_error, saturate
 from sctc.users.goal import GoalIntent, View, ViewError
 from sctc.users.intents import V_MAX, W_MAX, Intent, Z, hand
+
+if TYPE_CHECKING:
+    from sctc.control.parking import Parking
+    from sctc.runtime.step import BoundSkill
 
 
 class Want(NamedTuple):
@@ -90,12 +94,12 @@ class PlanIntent:
 
     def reset(self) -> None:
         self.goal.reset()
-        self.plan = None  # the skill bound to the world as the user sees it
+        self.plan: BoundSkill | None = None  # the skill bound to the world as the user sees it
         self._plan_t = 0.0  # [s] the plan's own clock
         self._carried: set[str] = set()
         self._waiting = False  # the hand fell behind: the plan waits for it
         self._chair_prev: np.ndarray | None = None
-        self._parking = None
+        self._parking: Parking | None = None
         self._arrived = False
         self._gripped: str | None = None  # the last grip the user finished
         self.want: Want | None = None
@@ -111,7 +115,9 @@ class PlanIntent:
         skill = obs.skill
         held = dict(getattr(obs, "held", {}) or {})
         P = hand(obs)
-        objects, grasps = {}, {}
+        # an object the view cannot place is passed on as None: the plan's runtime rejects it
+        objects: dict[str, Any] = {}
+        grasps: dict[str, np.ndarray] = {}
         for role, _cls in skill.parameters:
             inst = obs.roles.get(role, role)
             H = obs.frames.get(f"{inst}.origin")
@@ -127,8 +133,11 @@ class PlanIntent:
     def _bind(self, obs, seen, view: View) -> None:
         from sctc.runtime.step import RuntimeConfig, World, bind
 
-        objects = {r: view.origin(r) for r, _ in obs.skill.parameters}
-        objects = {r: H for r, H in objects.items() if H is not None}
+        objects = {}
+        for r, _ in obs.skill.parameters:
+            H = view.origin(r)
+            if H is not None:
+                objects[r] = H
         world = World(
             objects=objects,
             grasps=dict(seen.grasps),
@@ -164,6 +173,7 @@ class PlanIntent:
             seen = self._seen(obs, view)
             self._bind(obs, seen, view)
         rt = self.plan
+        assert rt is not None
         chair = seen.wheelchair
         P = hand(obs)
         ph = rt.skill.phases[rt.phase_index]

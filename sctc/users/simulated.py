@@ -146,7 +146,6 @@ class SimulatedUser:
             if t - m.t_switch > 2.0:  # one press, then wait for the switch to take effect
                 m.t_switch = t
                 m.mode = (m.mode + 1) % len(MODES)
-                m.t_grip = None
                 return np.zeros(self.n), False, True
             return np.zeros(self.n), False, False
         if MODES[m.mode] == "fingers":
