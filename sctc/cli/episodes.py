@@ -51,7 +51,7 @@ def task_for(
         from sctc.episode.tasks import broken_tasks
 
         if task_name in broken_tasks():
-            from sctc.episode.episode import _missing_task
+            from sctc.episode.prepare import _missing_task
 
             raise EpisodeError(_missing_task(task_name, sorted(TASKS)))
         raise EpisodeError(

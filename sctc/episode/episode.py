@@ -14,156 +14,41 @@ import logging
 import math
 import time as _time
 from pathlib import Path
-from typing import NamedTuple
 
 import numpy as np
 
-from sctc import artifact
-from sctc.analyze import units as U
-from sctc.codegen import compile_skill
-from sctc.codegen.compile import CompiledSkill
 from sctc.control.parking import Parking
-from sctc.control.stack import _HAND_IDX
-from sctc.control.whole_body import BaseCommand
-from sctc.diagnostics import has_errors, read_sources, render_text, sort_key
+from sctc.episode.compiled import CompiledCycles
 from sctc.episode.config import EpisodeConfig, episode_config
+from sctc.episode.exchange import Exchange
 from sctc.episode.grasp_sense import GraspSense
 from sctc.episode.manual import MODES, ManualControl, from_skill
-from sctc.episode.mapping import phase_mapping
-from sctc.episode.observation import Command, Observation, User
-from sctc.episode.outcomes import seen_outcomes
+from sctc.episode.observation import Command, User
+from sctc.episode.override import DRIVE_ACCEL, BaseOverride
 from sctc.episode.params import controller_params
-from sctc.episode.perception import InHand, Perception, pose_errors, pose_matrix
+from sctc.episode.perception import InHand, Perception, pose_errors
+from sctc.episode.prepare import (
+    EpisodeError,
+    EpisodeResult,
+    _bind_native,
+    _native_runtime,
+    resolve_task,
+    set_up,
+)
 from sctc.episode.record import Recorder
-from sctc.episode.start import POWER_GRASP, start_at_home, start_before, start_in_hand
-from sctc.episode.tasks import TaskSpec, default_tasks
-from sctc.episode.vary import Offset, draw
-from sctc.episode.vary import apply as apply_offsets
-from sctc.errors import SctcError
-from sctc.frontend import check_file
+from sctc.episode.results import finish_episode
+from sctc.episode.tasks import TaskSpec
+from sctc.episode.watch import Watches
 from sctc.ir import ControllerParams, HandCommand
 from sctc.native.build import NativeUnavailable
 from sctc.native.cycle import native_cycle
-from sctc.native.skill import (
-    ALL_DONE,
-    CONTROL,
-    NOT_BEGUN,
-    S_VIOLMAX,
-    WARNING,
-    NativeRuntime,
-)
-from sctc.objects.db import ObjectDB, load_db
-from sctc.objects.world import World as WorldFile
-from sctc.objects.world import load_world
-from sctc.paths import skills_dir
-from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World, bind
+from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World
 from sctc.sim import SimulationWarning, is_held
-from sctc.sim.build import scene_source
 from sctc.sim.limits import SINGULAR, JointLimitWatch, SingularityWatch
 from sctc.sim.user import KeepOut
 
 _LOG = logging.getLogger("sctc.episode")
 CONTROLS = ("shared", "manual")
-DRIVE_ACCEL = (0.6, 1.5)  # [m/s^2], [rad/s^2]: a directly driven chair ramps at most this fast
-
-
-class BaseOverride:
-    """The chair driven from outside the skill: ``drive`` (forward [m/s], yaw rate [rad/s]),
-    or stopped while ``hold``; ramped within :data:`DRIVE_ACCEL` from whatever the
-    whole-body law was doing, and zero on a safety trip.
-
-    Its state is one array, which the compiled cycle ramps in place (``cycle.cpp``):
-    [active, now forward, now yaw rate, kept (a drive or a hold), want forward, want yaw
-    rate, applied (the last cycle's base command was this one's)].
-    """
-
-    def __init__(self) -> None:
-        self.state = np.zeros(7)
-
-    @property
-    def active(self) -> bool:
-        return bool(self.state[0] != 0.0)
-
-    @property
-    def now(self) -> tuple[float, float]:
-        return float(self.state[1]), float(self.state[2])
-
-    def apply(self, out, stack, drive, hold: bool, dt: float):
-        s = self.state
-        keep = drive is not None or hold
-        want = drive if (drive is not None and not hold) else (0.0, 0.0)
-        s[3] = 1.0 if keep else 0.0
-        s[4], s[5] = want
-        if not keep and s[0] == 0.0:
-            s[6] = 0.0
-            return out
-        if s[0] == 0.0:
-            s[1], s[2] = out.base.forward, out.base.yaw_rate
-            s[0] = 1.0
-        v0, w0 = float(s[1]), float(s[2])
-        now = (
-            v0 + max(-DRIVE_ACCEL[0] * dt, min(DRIVE_ACCEL[0] * dt, want[0] - v0)),
-            w0 + max(-DRIVE_ACCEL[1] * dt, min(DRIVE_ACCEL[1] * dt, want[1] - w0)),
-        )
-        if out.tripped:
-            now = (0.0, 0.0)
-        s[1], s[2] = now
-        if not keep and now == (0.0, 0.0):
-            s[0] = 0.0  # back to the whole-body law
-        s[6] = 1.0
-        stack.drive_base(*now)
-        return out._replace(base=BaseCommand(*now))
-
-
-class EpisodeResult(NamedTuple):
-    success: bool
-    metrics: dict
-    log_path: Path | None  # log.npz (None without out_dir)
-    out_dir: Path | None
-    reason: str  # "success", "timeout", "abort", "safety", "simulation", "stopped", ...
-    video_path: Path | None = None
-
-
-class EpisodeError(SctcError, ValueError):
-    """The task cannot run (skill does not compile, world does not fit); says what to fix."""
-
-
-def resolve_task(task: TaskSpec | str) -> TaskSpec:
-    if isinstance(task, TaskSpec):
-        return task
-    tasks = default_tasks()
-    if task not in tasks:
-        raise EpisodeError(_missing_task(task, sorted(tasks)))
-    return tasks[task]
-
-
-def _missing_task(name: str, known: list[str]) -> str:
-    """Why task ``name`` is not there: its file does not load (its diagnostics), or it is
-    unknown."""
-    from sctc.episode.tasks import broken_tasks
-
-    diags = broken_tasks().get(name)
-    if diags:
-        text = render_text(sorted(diags, key=sort_key), read_sources(diags)).rstrip()
-        return f"task `{name}` does not load:\n{text}"
-    return f"unknown task {name!r}: use one of {known}"
-
-
-def load_skill(task: TaskSpec, world: WorldFile, db: ObjectDB) -> CompiledSkill:
-    """The task's skill, compiled (a ``CompiledSkill`` is used as is)."""
-    if isinstance(task.skill, CompiledSkill):
-        return task.skill
-    path = Path(task.skill)
-    if not path.is_absolute() and not path.exists():
-        path = skills_dir() / path
-    if path.suffix == ".sctc" or path.is_dir():
-        return artifact.load(path)
-    classes = {r: world.instance(i).cls for r, i in task.binding}
-    res = check_file(path, db, instance_classes=classes)
-    if res.skill is None:
-        text = render_text(sorted(res.diagnostics, key=sort_key), res.sources).rstrip()
-        raise EpisodeError(f"skill {path} does not compile for this world:\n{text}")
-    return compile_skill(res.skill)
 
 
 def _checked(cmd: Command) -> tuple[tuple[float, ...], bool, str]:
@@ -180,72 +65,7 @@ def _checked(cmd: Command) -> tuple[tuple[float, ...], bool, str]:
     return tuple(min(1.0, max(-1.0, v)) for v in vals), trig == 1.0, ""
 
 
-def _bind_native(skill, world, H_start, cfg):
-    """The skill bound with its compiled functions and native QPs, or (no compiler, say)
-    interpreted, with the reason logged."""
-    try:
-        return bind(skill, world, H_start, cfg, native=True)
-    except NativeUnavailable as exc:
-        _LOG.warning("%s: the skill's functions run interpreted", exc)
-        return bind(skill, world, H_start, cfg)
-
-
-def _native_runtime(rt, sim, stack):
-    nc = native_cycle(sim, stack)
-    if nc is None:
-        return None
-    try:
-        return NativeRuntime(rt, nc)
-    except NativeUnavailable as exc:
-        _LOG.warning("%s: the runtime's cycle runs in Python", exc)
-        return None
-
-
-class StartPlan(NamedTuple):
-    """How an episode starts: ``kind`` (home, before, in_hand), the ``instance`` the hand is
-    before or holds, ``back`` [m], the arm posture ``arm_q`` [rad] (None: home), and the
-    roles held from the start."""
-
-    kind: str
-    instance: str | None
-    back: float
-    arm_q: tuple[float, ...] | None
-    held: tuple[str, ...]
-
-
-def start_plan(task: TaskSpec, world: WorldFile) -> StartPlan:
-    """The task's own start, or, when it sets none, the world's ``start``."""
-    binding = dict(task.binding)
-    ws = world.start
-    if not task.start_explicit and ws is not None:
-        role_of = {i: r for r, i in task.binding}
-        if ws.kind == "in_hand":
-            role = role_of.get(ws.instance or "")
-            if role is None:
-                raise EpisodeError(
-                    f"the world starts with `{ws.instance}` in the hand, which the skill does "
-                    f"not use (its roles: {', '.join(binding)}); bind it, or start otherwise"
-                )
-            return StartPlan("in_hand", ws.instance, ws.back, None, (role,))
-        if ws.kind == "before":
-            return StartPlan("before", ws.instance, ws.back, None, ())
-        return StartPlan("home", None, ws.back, ws.arm_q, ())
-    if task.start == "in_hand":
-        held = tuple(task.in_hand)
-        return StartPlan("in_hand", binding[held[0]], task.start_back, None, held)
-    if task.start == "before":
-        role = task.start_role or task.binding[0][0]
-        return StartPlan("before", binding[role], task.start_back, None, ())
-    return StartPlan("home", None, task.start_back, task.arm_q, ())
-
-
-def _placements(world: WorldFile) -> dict[str, np.ndarray]:
-    out = {i.name: pose_matrix(i.pose) for i in world.instances}
-    out["wheelchair"] = pose_matrix(world.wheelchair)
-    return out
-
-
-class Episode:
+class Episode(CompiledCycles, Exchange, Watches):
     """One task run, one 1 ms cycle per :meth:`step`; :meth:`finish` gives the result.
 
     Arguments as for :func:`sctc.episode.run_episode`. Two live overrides, for the tablet:
@@ -279,45 +99,22 @@ class Episode:
         self.out_dir = Path(out_dir) if out_dir is not None else None
         self.progress_cb, self.hook, self.settle_s = progress, hook, settle_s
         self.pose_error = pose_error
-        wfile, diags = load_world(world or task.world, load_db())
-        if wfile is None or has_errors(diags):
-            raise EpisodeError(
-                f"world {world or task.world!r} does not load:\n"
-                + render_text(sorted(diags, key=sort_key), read_sources(diags)).rstrip()
-            )
-        db = wfile.db or load_db()  # with the instances' own classes (their ``params``)
-        missing = [i for _, i in task.binding if i not in {x.name for x in wfile.instances}]
-        if missing:
-            raise EpisodeError(f"world {wfile.path} has no instances {missing}; add them")
-        self.world_file = wfile
-        skill = load_skill(task, wfile, db)
-        self.skill = skill
-        classes = {r: wfile.instance(i).cls for r, i in task.binding}
+        w = set_up(task, world, vary_seed)
+        wfile, db, skill, classes, plan, holding, sim, stack = (
+            w.world_file,
+            w.db,
+            w.skill,
+            w.classes,
+            w.plan,
+            w.holding,
+            w.sim,
+            w.stack,
+        )
+        self.world_file, self.skill, self.offsets = wfile, skill, w.offsets
         # each role's known mass [kg]: the safety force is net of a held object's weight
-        self._masses = {
-            r: m.value
-            for r, c in classes.items()
-            if db.has(c) and (m := db.properties(c).get("mass")) is not None and m.dim == U.MASS
-        }
+        self._masses = w.masses
         self._held_mass = 0.0
         self._held_seen: dict[str, bool] = {}  # role -> held, as the user sees the hand
-        placements = _placements(wfile)
-        self.offsets: tuple[Offset, ...] = ()
-        if vary_seed is not None:  # the task's placement ranges, drawn from the seed
-            self.offsets = draw(task.vary, vary_seed)
-            placements = apply_offsets(placements, self.offsets)
-        scene = scene_source(wfile)
-        plan = start_plan(task, wfile)
-        # how the hand holds an object in hand at the start: its class's `hold:` preset
-        holding = POWER_GRASP
-        if plan.kind == "in_hand":
-            cls = wfile.instance(plan.instance).cls
-            holding = dataclasses.replace(POWER_GRASP, configuration=db.hold(cls))
-            sim, stack = start_in_hand(scene, placements, plan.instance, hand=holding)
-        elif plan.kind == "before":
-            sim, stack = start_before(scene, placements, plan.instance, plan.back)
-        else:
-            sim, stack = start_at_home(scene, placements, plan.arm_q)
         self.sim, self.stack = sim, stack
         # the person in the chair: keep-out volumes and the speed bound near the face
         self.keep_out = KeepOut(sim.model) if sim.scene.user is not None else None
@@ -437,9 +234,6 @@ class Episode:
                 _LOG.warning("%s: manual control runs its cycles in Python", exc)
 
     # ------------------------------------------------------------------ helpers
-    def _grasps_now(self, fr: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        return {r: np.linalg.inv(fr["ee.tcp"]) @ fr[f"{self.inst_of[r]}.origin"] for r in self.held}
-
     @property
     def time(self) -> float:
         """[s] since the episode started."""
@@ -450,40 +244,6 @@ class Episode:
         if not self.finished:
             self.reason = reason
             self.finished = True
-
-    def observation(self, state) -> Observation:
-        if self.control == "shared":
-            mapping, H_obs = phase_mapping(self.rt), self.rt.target_pose
-        else:
-            mapping = self.manual_ctl.mapping(state.H_chair)
-            H_obs = self.manual_ctl.H.copy()
-        exits = self.rt.skill.phases[self.rt.phase_index].exits if self.rt is not None else ()
-        return Observation(
-            self.time,
-            self.phase,
-            self.phase_names,
-            self.terminal,
-            self.frames,
-            self.liquid,
-            H_obs,
-            mapping,
-            bool(self.out is not None and self.out.tripped),
-            self.task.name,
-            self.control,
-            exits,
-            self.inst_of,
-            seen_outcomes(self.crit, self.sim, self.liquid, self.frames),
-            self._held_seen,
-            self._hand_closed(),
-            self.skill if self.control == "manual" else None,
-        )
-
-    def _hand_closed(self) -> bool:
-        """Whether the fingers are closed, as the user sees the hand."""
-        if self.manual_ctl is not None:
-            return self.manual_ctl.closed
-        p = self.params
-        return bool(p is not None and p.hand.configuration not in ("open", "ready", "keep"))
 
     # ------------------------------------------------------------------ the cycle
     def step(self) -> bool:
@@ -525,238 +285,6 @@ class Episode:
         self.reason = "simulation"
         self.rec.event(self.time, "simulation_warning", "", str(exc))
         self.finished = True
-
-    # ------------------------------------------------------------------ the compiled cycle
-    def _tick(self, k: int) -> bool:
-        """Python has work at cycle ``k``: the user's command, perception, the log, the
-        progress report."""
-        return (
-            k % self._user_every == 0
-            or k % self._perc_every == 0
-            or k % self._log_every == 0
-            or (self.progress_cb is not None and k % self._prog_every == 0)
-        )
-
-    def _chunk(self, n: int) -> int:
-        """How many of the next ``n`` cycles may run compiled: none that is a tick, past the
-        settling time or past the timeout, nor past the liquid's next exchange point."""
-        k0 = self.k
-        n = min(n, self.steps - k0)
-        m = 0
-        while m < n and not self._tick(k0 + m):
-            if self._settle_until is not None and (k0 + m) * self.dt >= self._settle_until:
-                break
-            m += 1
-        return m
-
-    def _park(self, state, t: float) -> None:
-        """The current phase's ``auto drive``: this cycle's chair command towards its goal,
-        which the runtime learns it has reached (``auto done``)."""
-        rt = self.rt
-        timeout = self._drives[rt.phase_index] if self._drives else None
-        if timeout is None:  # the phase that drove the chair has ended
-            self._parking, self.drive = None, None
-            return
-        goal = rt.drive_goal()
-        if self._parking is None:
-            self._parking = Parking()
-            gx, gy = goal[0, 3], goal[1, 3]
-            self.rec.event(t, "drive", rt.phase, f"parking at ({gx:.3f}, {gy:.3f}) m")
-        if rt.t_phase > timeout:
-            if self.drive != (0.0, 0.0):
-                self.rec.event(t, "drive", rt.phase, f"not parked within {timeout:g} s: stopped")
-            self.drive = (0.0, 0.0)
-            return
-        cmd = self._parking.compute_command(state.H_chair, goal)
-        self.drive = (cmd.forward, cmd.yaw_rate)
-        if cmd.arrived and not rt._drive_done:
-            self.rec.event(t, "drive", rt.phase, "parked")
-        rt.drive_arrived(cmd.arrived)
-
-    def _native_ok(self) -> bool:
-        return (
-            self._nrt is not None
-            and not self.finished
-            and self.drive is None
-            and not self.hold
-            and not self._base.active
-            and self.renderer is None
-            and self.rerun is None
-            and self.params is not None
-            and self._nrt.ready(self.params)
-        )
-
-    # ------------------------------------------------------------------ manual, compiled
-    def _manual_ok(self) -> bool:
-        return (
-            self._manual_native
-            and not self.finished
-            and not self.hold
-            and self.renderer is None
-            and self.rerun is None
-            and self.params is not None
-            and self.params is self.manual_ctl.params()
-            and self._nc.ready(self.params)
-        )
-
-    def _manual_chunk(self, n: int) -> None:
-        """Cycles ``k .. k+n-1`` (none of them a tick) of manual control in C++: the
-        target's ride and motion, the chair's drive, the control cycle. A cycle the C++
-        hands back is finished (or run) here, and the chunk goes on while it can."""
-        nc, mc, liquid = self._nc, self.manual_ctl, self.sim.liquid
-        e = math.sqrt(sum(c * c for c in self.channels)) * self.dt
-        phase = self.phase
-        while n > 0 and not self.finished:
-            m = n
-            if liquid is not None:  # up to the liquid's next sample of the containers
-                m = min(n, 1 if liquid._parked else liquid.sub - liquid.k % liquid.sub)
-            x1 = min(1.0, max(-1.0, float(mc.law.args[3][0])))
-            flips = (x1 > 0.5 and not mc.closed) or (x1 < -0.5 and mc.closed)
-            rc, done = nc.manual_run(
-                m,
-                self.k,
-                mc.dead_until,
-                mc.mode == "fingers" and flips,
-                mc.mode == "wheelchair",
-                self.params,
-            )
-            if done:
-                pt = self.phase_time.get(phase, 0.0)
-                for _ in range(done):
-                    self.effort += e
-                    pt += self.dt
-                self.phase_time[phase] = pt
-                if liquid is not None:
-                    for _ in range(done):
-                        liquid.after_step()
-                self.k += done
-                n -= done
-                self._manual_sync()
-            if rc == 0:
-                if liquid is not None:
-                    self.sim.check_warnings()
-                continue
-            if rc == 2:  # the warning is the last completed cycle's, as in step()
-                self.k -= 1
-                self.sim.check_warnings()
-                self.k += 1
-                if not self._manual_ok():
-                    return
-                continue
-            if rc == 3:  # a live cycle would open or close the hand: Python's
-                self._manual_sync()
-                self.step()
-            else:  # rc == 1: the law ran, the safety monitor decides
-                self._manual_sync()
-                state = self.sim.state()
-                self._H_chair_prev = state.H_chair
-                out = nc.decide(self.params, phase)
-                self.effort += e
-                self._control(self.params, state, self._ch, self._trigger, self.cmd, out)
-                if not self.finished:
-                    self.k += 1
-            n -= 1
-            if not self._manual_ok():
-                return
-
-    def _override(self, out):
-        """``BaseOverride.apply`` for a cycle the compiled cycle hands back to Python."""
-        return self._base.apply(out, self.stack, self.drive, self.hold, self.dt)
-
-    def _manual_sync(self) -> None:
-        """The compiled manual cycles' state as the Python cycle would have left it."""
-        nc, mc, b = self._nc, self.manual_ctl, self._base.state
-        base = mc.law.res[1]
-        mc.base = (float(base[0]), float(base[1]))
-        self.drive = mc.base if b[3] != 0.0 else None
-        H_chair = mc.law.args[1].copy()
-        self._H_chair_last = self._H_chair_prev = H_chair
-        self.H_tar = mc.H
-        out = self.out = nc.output()  # its base: the override's, where it drove the chair
-        self.wrench = out.wrench
-
-    def _native_chunk(self, n: int) -> None:
-        """Cycles ``k .. k+n-1`` (none of them a tick) in C++; a cycle handed back to Python
-        is finished here, and the chunk goes on while the compiled cycle can run."""
-        nrt, liquid = self._nrt, self.sim.liquid
-        e = math.sqrt(sum(c * c for c in self.channels)) * self.dt
-        while n > 0 and not self.finished:
-            params = self.params
-            m = n
-            if liquid is not None:  # up to the liquid's next sample of the containers
-                m = min(n, 1 if liquid._parked else liquid.sub - liquid.k % liquid.sub)
-            res = nrt.run(m, False, params)
-            self._native_done(res.done, e)
-            self.k += res.done
-            n -= res.done
-            if res.code == ALL_DONE:
-                continue
-            if res.code == WARNING:
-                self.k -= 1  # the warning is the last completed cycle's, as in step()
-                self.sim.check_warnings()
-                self.k += 1
-                if not self._native_ok():
-                    return
-                continue
-            self.effort += e
-            self._sync()
-            self._finish_cycle(res.code)
-            if self.finished:
-                return
-            self.k += 1
-            n -= 1
-            if not self._native_ok():
-                return
-
-    def _native_done(self, done: int, effort: float) -> None:
-        """Book ``done`` cycles the compiled cycle completed (of the phase ``self.phase``)."""
-        if not done:
-            return
-        sim, nrt = self.sim, self._nrt
-        self.max_viol = max(self.max_viol, float(nrt.S[S_VIOLMAX]))
-        pt = self.phase_time.get(self.phase, 0.0)
-        for _ in range(done):
-            self.effort += effort
-            pt += self.dt
-        self.phase_time[self.phase] = pt
-        if sim.liquid is not None:
-            for _ in range(done):
-                sim.liquid.after_step()
-            sim.check_warnings()
-        self._stale = True
-
-    def _sync(self) -> None:
-        """The last compiled cycle's output, wrench, target and chair pose, as the Python
-        cycle would have left them."""
-        if not self._stale:
-            return
-        self._stale = False
-        nc = self._nrt.nc
-        self.out = nc.output()
-        self.wrench = self.out.wrench
-        self.H_tar = self.rt.target_pose
-        self._H_chair_prev = nc.stack._law.args[11].copy()
-
-    def _finish_cycle(self, code: int) -> None:
-        """Cycle ``k``, handed back by the compiled cycle at ``code``, finished in Python."""
-        rt, t, sim = self.rt, self.time, self.sim
-        state = sim.state()
-        self._H_chair_prev = state.H_chair
-        if code == CONTROL:  # the target is accepted; the safety monitor decides
-            self.max_viol = max(self.max_viol, float(self._nrt.S[S_VIOLMAX]))
-            self.H_tar = rt.target_pose
-            params = self.params
-            out = self._nrt.nc.decide(params, self.phase)
-        else:
-            if code == NOT_BEGUN:
-                r = rt.step(UserInput(self._ch, self._trigger), MeasuredState(wrench=self.wrench))
-            else:
-                r = self._nrt.resume(code)
-            params = self._runtime_result(r, t)
-            if params is None:
-                return
-            out = None
-        self._control(params, state, self._ch, self._trigger, self.cmd, out)
 
     # ------------------------------------------------------------------ the cycle
     def _cycle(self) -> None:
@@ -847,54 +375,6 @@ class Episode:
             self.phase = f"manual:{mc.mode}"
         self._control(params, state, ch, trigger, cmd)
 
-    def _native_first(self, state, ch, trigger, cmd) -> None:
-        """The rest of a begun cycle ``k`` in C++, or handed back and finished in Python."""
-        res = self._nrt.run(1, True, self.params)
-        if res.done == 1:
-            self._native_done(1, 0.0)  # its effort is booked already
-            self._sync()
-            if res.code == WARNING:
-                self.sim.check_warnings()
-            self._after(state, ch, trigger, cmd, self.out)
-        else:
-            self._finish_cycle(res.code)
-
-    def _runtime_result(self, r, t: float) -> ControllerParams | None:
-        """The episode's side of a runtime step ``r``: its events, the phase's controller
-        parameters (the hand kept where the phase has no ``hand`` line), the target, a
-        terminal. None if the episode ended (an abort)."""
-        rt, rec = self.rt, self.rec
-        for e in r.events:
-            if e.kind != "step_limited":
-                rec.event(t, e.kind, e.phase, e.detail)
-        params = self._params_cache.get(rt.phase_index)
-        if params is None:
-            params = controller_params(r.controller)
-            self._params_cache[rt.phase_index] = params
-        if params.hand.configuration == "keep":  # no `hand` line: as it was
-            key = (rt.phase_index, self._hand_kept)
-            kept = self._kept_cache.get(key)
-            if kept is None:
-                kept = dataclasses.replace(params, hand=self._hand_kept)
-                self._kept_cache[key] = kept
-            params = kept
-        else:
-            self._hand_kept = params.hand
-        self.H_tar = r.target_pose
-        self.phase, self.phase_index = r.phase, rt.phase_index
-        self.max_viol = max(self.max_viol, float(r.violation))
-        if r.terminal is not None and self.terminal is None:
-            self.terminal = r.terminal
-            rec.event(t, "terminal", self.phase, r.terminal)
-            on_terminal = getattr(self.crit, "on_terminal", None)
-            if on_terminal is not None:  # a task whose success is the skill's own
-                on_terminal(r.terminal)
-            if r.terminal == "abort":
-                self.stop("abort")
-                return None
-            self._settle_until = t + self.settle_s
-        return params
-
     def _control(self, params, state, ch, trigger, cmd, out=None) -> None:
         """The controller stack toward ``H_tar`` (``out``: its output, already computed),
         the safety check, the physics step, then :meth:`_after`."""
@@ -979,20 +459,8 @@ class Episode:
                     self.inst_of,
                 )
         sim = self.sim
-        if k % self._perc_every == 0:
-            self._hold_weight()
-            reached, left = self._limits.update(sim.data.qpos)
-            for a in reached:
-                self.rec.event(t, "joint_limit", phase, a.describe())
-            for a in left:
-                self.rec.event(t, "joint_limit", phase, f"{a.joint} left its {a.side} limit")
-            if k % (10 * self._perc_every) == 0:  # 10 Hz: one SVD of the arm's Jacobian
-                sg = self._singular.update(sim.data)
-                if sg is not None:
-                    what = "near a singularity" if sg[0] else "away from the singularity"
-                    self.rec.event(t, "singularity", phase, f"{what} (sigma_min {sg[1]:.3f} m/rad)")
-            if self._user_safety(t, phase):
-                return
+        if k % self._perc_every == 0 and self._watch(t, phase):
+            return
         if k % self._perc_every == 0 and self.success_at is None and crit.done(sim):
             self.success_at = t
             self.rec.event(t, "success", phase, "criterion met in simulation")
@@ -1014,59 +482,6 @@ class Episode:
                 }
             )
 
-    def _sensed_grasp(self, state) -> dict[str, bool]:
-        """Role -> held, as the hand senses it (``sctc.episode.grasp_sense``)."""
-        gs, p = self.grasp_sense, self.params
-        if p is not None:
-            h = p.hand
-            closing = h.configuration not in ("open", "ready", "keep")
-            gs.update(
-                self.time,
-                state.q[_HAND_IDX],
-                state.v[_HAND_IDX],
-                self.stack._hand_now,
-                h.grasp,
-                closing,
-            )
-        return gs.grasped(self.roles)
-
-    def _hold_weight(self) -> None:
-        """The safety force is the external force net of the held objects' known weight."""
-        sim = self.sim
-        held = self.grasp_sense.grasped(self.roles) if self.control == "shared" else None
-        m = sum(
-            mass
-            for r, mass in self._masses.items()
-            if (held[r] if held is not None else is_held(sim.model, sim.data, self.inst_of[r]))
-        )
-        if m != self._held_mass:
-            self._held_mass = m
-            self.stack.hold_weight(m)
-
-    def _user_safety(self, t: float, phase: str) -> bool:
-        """The person in the chair: a trip when the arm is inside a keep-out volume, and
-        the hand's speed bound near the face. True when the episode stopped."""
-        ko = self.keep_out
-        if ko is None:
-            return False
-        data = self.sim.data
-        hit = ko.check(data)
-        if hit is not None:
-            self.trips += 1
-            self.stack.safety.tripped = True
-            what = f"keep-out: {hit.body} {hit.depth * 100:.1f} cm inside the user's {hit.volume}"
-            self.rec.event(t, "safety_trip", phase, what)
-            self.stop("safety")
-            return True
-        user = self.sim.scene.user
-        near = ko.head_distance(data, data.site_xpos[self.sim.index.tcp_site]) < user.face_zone
-        if near != self._near_face:
-            self._near_face = near
-            self.stack.bound_speed(user.face_speed if near else None)
-            what = f"entered: speed bounded to {user.face_speed * 100:.0f} cm/s"
-            self.rec.event(t, "face_zone", phase, what if near else "left")
-        return False
-
     @property
     def realtime_factor(self) -> float:
         """Simulated over wall time since the episode started."""
@@ -1076,56 +491,4 @@ class Episode:
     # ------------------------------------------------------------------ the result
     def finish(self) -> EpisodeResult:
         """Metrics, and with ``out_dir`` the log, events, metrics (and video) files."""
-        sim, stack, rec, crit, task = self.sim, self.stack, self.rec, self.crit, self.task
-        elapsed = sim.time - self._t0_sim
-        wall = _time.perf_counter() - self._wall0
-        reason, success_at = self.reason, self.success_at
-        if reason == "timeout" and crit.done(sim):
-            reason, success_at = "success", success_at if success_at is not None else elapsed
-        success = reason == "success"
-        for ev in stack.safety.events[self._n_safety0 :]:
-            if not any(e["kind"] == "safety_trip" for e in rec.events):
-                rec.event(ev.time, "safety_trip", ev.phase, f"force {ev.force:.1f} N")
-        metrics = {"task": task.name, "control": self.control, "seed": self.seed}
-        metrics.update(
-            success=success,
-            reason=reason,
-            completion_time_s=round(
-                success_at if success and success_at is not None else elapsed, 3
-            ),
-            phase_times_s={p: round(v, 3) for p, v in self.phase_time.items()},
-            input_effort=round(self.effort, 4),
-            mode_switches=self.manual_ctl.switches if self.manual_ctl else 0,
-            safety_trips=max(self.trips, len(stack.safety.events) - self._n_safety0),
-            max_constraint_violation=self.max_viol,
-            progress=round(float(crit.progress(sim)), 4),
-            sim_time_s=round(elapsed, 3),
-            wall_time_s=round(wall, 3),
-            realtime_factor=round(elapsed / max(wall, 1e-9), 2),
-            pose_error=list(self.pose_error),
-            timeout_s=round(self.timeout, 3),
-            final_phase=self.phase,
-        )
-        plan = getattr(getattr(self.user, "intent", None), "plan", None)
-        if self.control != "shared" and plan is not None:
-            # manual control has modes, not phases: the step of the task the user was at
-            metrics["plan_phase"] = plan.phase
-        if self.offsets:
-            metrics["placement_offsets"] = [o.as_dict() for o in self.offsets]
-        if self.control == "shared":
-            metrics["phases_visited"] = list(
-                dict.fromkeys(e["phase"] for e in rec.events if e["kind"] == "phase_entered")
-            )
-        if task.liquid:
-            lq = crit.measure(sim)  # type: ignore[attr-defined]
-            metrics["liquid_in_target_fraction"] = round(lq["in_target"], 4)
-            metrics["liquid_spilled_fraction"] = round(lq["spilled"], 4)
-            metrics["liquid_in_source_fraction"] = round(lq["in_source"], 4)
-        log_path = video_path = None
-        if self.renderer is not None:
-            video_path = self.renderer.close()
-        if self.rerun is not None:
-            metrics["rerun"] = str(self.rerun.close())
-        if self.out_dir is not None:
-            log_path = rec.write(self.out_dir, metrics)
-        return EpisodeResult(success, metrics, log_path, self.out_dir, reason, video_path)
+        return finish_episode(self)

@@ -6,15 +6,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from sctc.episode.config import EpisodeConfig
-from sctc.episode.episode import (
-    CONTROLS,
-    Episode,
-    EpisodeError,
-    EpisodeResult,
-    load_skill,
-    resolve_task,
-)
+from sctc.episode.episode import CONTROLS, Episode
 from sctc.episode.observation import Command, Observation, User
+from sctc.episode.prepare import EpisodeError, EpisodeResult, load_skill, resolve_task
 from sctc.episode.tasks import TaskSpec
 
 __all__ = ["CONTROLS", "EpisodeError", "EpisodeResult", "load_skill", "resolve_task", "run_episode"]

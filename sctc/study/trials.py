@@ -97,9 +97,7 @@ def plan(
                     d = None
                     if out_dir is not None:
                         d = str(Path(out_dir) / task / control / prof / f"seed{seed + i}")
-                    out.append(
-                        Trial(task, control, prof, seed + i, max_time_s, d, pe, vary)
-                    )
+                    out.append(Trial(task, control, prof, seed + i, max_time_s, d, pe, vary))
     return out
 
 

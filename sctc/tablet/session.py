@@ -19,8 +19,8 @@ from pathlib import Path
 import numpy as np
 
 from sctc.episode import Command, Episode, EpisodeError
-from sctc.episode.episode import BaseOverride
 from sctc.episode.observation import Observation
+from sctc.episode.override import BaseOverride
 from sctc.episode.perception import pose_matrix
 from sctc.episode.start import start_at_home
 from sctc.frontend import check_file

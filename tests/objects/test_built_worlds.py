@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from sctc.analyze import units as U
-from sctc.episode.episode import start_plan
 from sctc.episode.perception import pose_matrix
+from sctc.episode.prepare import start_plan
 from sctc.episode.tasks import TaskSpec
 from sctc.objects.db import load_db, load_db_checked
 from sctc.objects.expr import ExprError, Quantity, evaluate
