@@ -160,8 +160,13 @@ def test_bench_quick_episodes_run_the_compiled_cycle():
             "compiled_share",
             "sim_time_s",
             "wall_time_s",
+            "compiled_us_per_cycle",
+            "compiled_realtime_factor",
+            "python_us_per_tick",
         ):
             assert e[key] is not None and e[key] > 0, (task, key, e)
         assert e["cycle"] == "compiled", (task, e)
         assert e["compiled_share"] > 0.5, (task, e)
-    assert len(format_lines(sec, quick=True)) == len(TASKS)
+        # the compiled calls' time is part of the episode's: their ceiling is above it
+        assert e["compiled_realtime_factor"] > e["realtime_factor"], (task, e)
+    assert len(format_lines(sec, quick=True)) == 2 * len(TASKS)

@@ -62,6 +62,10 @@ def episode_speed(
     dt = ep.sim.dt
     rtf = m["realtime_factor"]
     nrt = ep._nrt
+    # the compiled calls' own time per cycle, and what is left per tick of Python's
+    comp_us = 1e6 * nrt.native_s / max(nrt.native_cycles, 1) if nrt else None
+    ticks = max(1, ep.k // ep._user_every)
+    py_us = 1e6 * (m["wall_time_s"] - (nrt.native_s if nrt else 0.0)) / ticks
     return {
         "success": m["success"],
         "reason": m["reason"],
@@ -74,6 +78,10 @@ def episode_speed(
         "cycle": "compiled" if nrt is not None else "python",
         "compiled_share": round(nrt.native_cycles / max(ep.k, 1), 3) if nrt else 0.0,
         "handed_back": dict(nrt.handed_back) if nrt else {},
+        "compiled_us_per_cycle": round(comp_us, 1) if comp_us is not None else None,
+        # the episode's real-time factor if Python cost nothing: its compiled cycle's ceiling
+        "compiled_realtime_factor": round(dt / (comp_us * 1e-6), 2) if comp_us else None,
+        "python_us_per_tick": round(py_us, 1),
         "target": TARGETS.get(task),
     }
 
@@ -109,4 +117,10 @@ def format_lines(section: dict, quick: bool) -> list[str]:
             f"the episode at {100 * e['share_of_bare']:.0f} % of it; "
             f"{100 * e['compiled_share']:.0f} % of cycles compiled ({e['cycle']})"
         )
+        if e.get("compiled_us_per_cycle"):
+            lines.append(
+                f"episodes.{task:12s} the compiled cycle {e['compiled_us_per_cycle']:.0f} us "
+                f"({e['compiled_realtime_factor']:.1f}x if Python cost nothing), Python "
+                f"{e['python_us_per_tick']:.0f} us per 10 ms tick (the user, perception, the log)"
+            )
     return lines

@@ -12,6 +12,7 @@ import math
 
 from sctc.native.skill import ALL_DONE, CONTROL, NOT_BEGUN, S_VIOLMAX, WARNING
 from sctc.runtime import MeasuredState, UserInput
+from sctc.sim.liquid import BLOCK_STEPS
 
 
 class CompiledCycles:
@@ -69,35 +70,48 @@ class CompiledCycles:
         """Cycles ``k .. k+n-1`` (none of them a tick) of manual control in C++: the
         target's ride and motion, the chair's drive, the control cycle. A cycle the C++
         hands back is finished (or run) here, and the chunk goes on while it can."""
+        self._synced = True
+        try:
+            self._manual_cycles(n)
+        finally:
+            if not self._synced:
+                self._manual_sync()
+
+    def _manual_cycles(self, n: int) -> None:
         nc, mc, liquid = self._nc, self.manual_ctl, self.sim.liquid
         e = math.sqrt(sum(c * c for c in self.channels)) * self.dt
         phase = self.phase
         while n > 0 and not self.finished:
-            m = n
-            if liquid is not None:  # up to the liquid's next sample of the containers
-                m = min(n, 1 if liquid._parked else liquid.sub - liquid.k % liquid.sub)
+            m = self._liquid_span(n, nc)
             x1 = min(1.0, max(-1.0, float(mc.law.args[3][0])))
             flips = (x1 > 0.5 and not mc.closed) or (x1 < -0.5 and mc.closed)
-            rc, done = nc.manual_run(
-                m,
-                self.k,
-                mc.dead_until,
-                mc.mode == "fingers" and flips,
-                mc.mode == "wheelchair",
-                self.params,
-            )
+            sampled = liquid is not None and nc.sample(True)
+            try:
+                rc, done = nc.manual_run(
+                    m,
+                    self.k,
+                    mc.dead_until,
+                    mc.mode == "fingers" and flips,
+                    mc.mode == "wheelchair",
+                    self.params,
+                )
+            finally:
+                if sampled:
+                    nc.sample(False)
             if done:
                 pt = self.phase_time.get(phase, 0.0)
                 for _ in range(done):
                     self.effort += e
                     pt += self.dt
                 self.phase_time[phase] = pt
-                if liquid is not None:
+                if sampled:
+                    liquid.after_steps(done)
+                elif liquid is not None:
                     for _ in range(done):
                         liquid.after_step()
                 self.k += done
                 n -= done
-                self._manual_sync()
+                self._synced = False
             if rc == 0:
                 if liquid is not None:
                     self.sim.check_warnings()
@@ -109,11 +123,11 @@ class CompiledCycles:
                 if not self._manual_ok():
                     return
                 continue
+            self._manual_sync()
+            self._synced = True
             if rc == 3:  # a live cycle would open or close the hand: Python's
-                self._manual_sync()
                 self.step()
             else:  # rc == 1: the law ran, the safety monitor decides
-                self._manual_sync()
                 state = self.sim.state()
                 self._H_chair_prev = state.H_chair
                 out = nc.decide(self.params, phase)
@@ -148,11 +162,14 @@ class CompiledCycles:
         e = math.sqrt(sum(c * c for c in self.channels)) * self.dt
         while n > 0 and not self.finished:
             params = self.params
-            m = n
-            if liquid is not None:  # up to the liquid's next sample of the containers
-                m = min(n, 1 if liquid._parked else liquid.sub - liquid.k % liquid.sub)
-            res = nrt.run(m, False, params)
-            self._native_done(res.done, e)
+            m = self._liquid_span(n, nrt.nc)
+            sampled = liquid is not None and nrt.nc.sample(True)
+            try:
+                res = nrt.run(m, False, params)
+            finally:
+                if sampled:
+                    nrt.nc.sample(False)
+            self._native_done(res.done, e, sampled)
             self.k += res.done
             n -= res.done
             if res.code == ALL_DONE:
@@ -174,8 +191,22 @@ class CompiledCycles:
             if not self._native_ok():
                 return
 
-    def _native_done(self, done: int, effort: float) -> None:
-        """Book ``done`` cycles the compiled cycle completed (of the phase ``self.phase``)."""
+    def _liquid_span(self, n: int, nc) -> int:
+        """How many of ``n`` cycles one compiled call may run with the co-simulated liquid:
+        to its block's end where the compiled cycle takes the liquid's samples, one at a
+        time while a container is parked, else to the next sample."""
+        liquid = self.sim.liquid
+        if liquid is None:
+            return n
+        if liquid._parked:
+            return 1
+        if nc._liquid is liquid:
+            return min(n, BLOCK_STEPS - liquid.k % BLOCK_STEPS)
+        return min(n, liquid.sub - liquid.k % liquid.sub)
+
+    def _native_done(self, done: int, effort: float, sampled: bool = False) -> None:
+        """Book ``done`` cycles the compiled cycle completed (of the phase ``self.phase``);
+        ``sampled``: it took the liquid's samples of them."""
         if not done:
             return
         sim, nrt = self.sim, self._nrt
@@ -185,7 +216,10 @@ class CompiledCycles:
             self.effort += effort
             pt += self.dt
         self.phase_time[self.phase] = pt
-        if sim.liquid is not None:
+        if sampled:
+            sim.liquid.after_steps(done)
+            sim.check_warnings()
+        elif sim.liquid is not None:
             for _ in range(done):
                 sim.liquid.after_step()
             sim.check_warnings()

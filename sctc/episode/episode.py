@@ -232,6 +232,10 @@ class Episode(CompiledCycles, Exchange, Watches):
                 self._manual_native = True
             except NativeUnavailable as exc:
                 _LOG.warning("%s: manual control runs its cycles in Python", exc)
+        if sim.liquid is not None:  # the compiled cycle samples the liquid's containers
+            for c in (self._nc, self._nrt.nc if self._nrt is not None else None):
+                if c is not None:
+                    c.bind_liquid(sim.liquid)
 
     # ------------------------------------------------------------------ helpers
     @property

@@ -17,7 +17,12 @@ class Container(NamedTuple):
 
 
 def inside(xpos: np.ndarray, H: np.ndarray, c: Container) -> np.ndarray:
-    local = (xpos - H[:3, 3]) @ H[:3, :3]
+    """Which of the points ``xpos`` (n x 3, world) are inside container ``c`` at pose ``H``."""
+    return _inside(xpos, H[:3, :3], H[:3, 3], c)
+
+
+def _inside(xpos: np.ndarray, R: np.ndarray, p: np.ndarray, c: Container) -> np.ndarray:
+    local = (xpos - p) @ R
     return (
         (np.hypot(local[:, 0], local[:, 1]) < c.radius)
         & (local[:, 2] > -0.005)
@@ -36,17 +41,12 @@ class LiquidGauge:
         self._s = model.body(source.instance).id
         self._t = model.body(target.instance).id
 
-    def _pose(self, data: mujoco.MjData, body: int) -> np.ndarray:
-        H = np.eye(4)
-        H[:3, :3] = data.xmat[body].reshape(3, 3)
-        H[:3, 3] = data.xpos[body]
-        return H
-
     def measure(self, data: mujoco.MjData) -> dict[str, float]:
         x = data.geom_xpos[self.geoms]
         n = float(len(self.geoms))
-        s = inside(x, self._pose(data, self._s), self.source)
-        t = inside(x, self._pose(data, self._t), self.target) & ~s
+        xmat, xpos = data.xmat, data.xpos
+        s = _inside(x, xmat[self._s].reshape(3, 3), xpos[self._s], self.source)
+        t = _inside(x, xmat[self._t].reshape(3, 3), xpos[self._t], self.target) & ~s
         return {
             "in_target": float(t.sum()) / n,
             "in_source": float(s.sum()) / n,

@@ -214,6 +214,10 @@ def _open(path: Path) -> ctypes.CDLL:
     dll.sctc_cycle_set_manual.restype = ctypes.c_int
     dll.sctc_cycle_set_manual.argtypes = [vp, vp, vp, dp, dp]
     i = ctypes.c_int
+    dll.sctc_cycle_set_sampler.restype = None
+    dll.sctc_cycle_set_sampler.argtypes = [vp, i, i, i, i, ip, ip]
+    dll.sctc_cycle_sample.restype = None
+    dll.sctc_cycle_sample.argtypes = [vp, i, ctypes.c_longlong, vp]
     dll.sctc_manual_run.restype = i
     dll.sctc_manual_run.argtypes = [vp, i, ctypes.c_longlong, d, i, i, i, d, i, d, vp]
     return dll

@@ -89,6 +89,14 @@ struct Cycle {
   double* ovr = nullptr;
   double ovr_acc[2] = {0.0, 0.0};  // [m/s^2], [rad/s^2]
   double dt = 0.0;  // [s]
+  // the co-simulated liquid's samples of its containers' poses (LiquidCosim.after_step):
+  // every ``smp_sub``-th step of a block of ``smp_block``, row j / sub of ``smp_rows``
+  // gets [xpos of the containers (n3) | xquat (n4)]; off unless a chunk turns it on
+  bool smp_on = false;
+  long long smp_k = 0;  // main-model steps taken (LiquidCosim.k)
+  int smp_block = 0, smp_sub = 0, smp_n3 = 0, smp_n4 = 0;
+  double* smp_rows = nullptr;
+  std::vector<int> smp_pos, smp_quat;  // indices into xpos, xquat (flat)
   // manual control's law (sctc.control.manual_law) and its bound arrays
   Bound man;
   double *m_H = nullptr, *m_HC = nullptr, *m_HCp = nullptr, *m_u = nullptr, *m_cfg = nullptr;
@@ -312,6 +320,15 @@ static int step(Cycle& c, double threshold, int busy, double ramp, double* force
   d->ctrl[c.base_act[2]] = turn;
   // ---- physics (Simulation.step)
   mj_step(m, d);
+  if (c.smp_on) {  // the liquid's sample of the containers (LiquidCosim.after_step)
+    const long long j = c.smp_k % c.smp_block;
+    c.smp_k += 1;
+    if (j % c.smp_sub == c.smp_sub - 1) {
+      double* row = c.smp_rows + (j / c.smp_sub) * (c.smp_n3 + c.smp_n4);
+      for (int i = 0; i < c.smp_n3; ++i) row[i] = d->xpos[c.smp_pos[i]];
+      for (int i = 0; i < c.smp_n4; ++i) row[c.smp_n3 + i] = d->xquat[c.smp_quat[i]];
+    }
+  }
   for (int i = 0; i < mjNWARNING; ++i) {
     if (d->warning[i].number != 0) return 2;
   }
@@ -340,6 +357,29 @@ void sctc_cycle_set_override(void* handle, double* ovr, double acc_v, double acc
   c.ovr_acc[0] = acc_v;
   c.ovr_acc[1] = acc_w;
   c.dt = dt;
+}
+
+// The co-simulated liquid's sampling of its containers: a block of ``block`` steps, a
+// sample every ``sub``, ``n3`` positions then ``n4`` quaternion values read from ``xpos`` and
+// ``xquat`` at ``pos``, ``quat`` (flat indices).
+void sctc_cycle_set_sampler(void* handle, int block, int sub, int n3, int n4, const int* pos,
+                            const int* quat) {
+  Cycle& c = *static_cast<Cycle*>(handle);
+  c.smp_block = block;
+  c.smp_sub = sub;
+  c.smp_n3 = n3;
+  c.smp_n4 = n4;
+  c.smp_pos.assign(pos, pos + n3);
+  c.smp_quat.assign(quat, quat + n4);
+  c.smp_on = false;
+}
+
+// Sample from step ``k`` on into the block buffer ``rows`` (``on``), or stop sampling.
+void sctc_cycle_sample(void* handle, int on, long long k, double* rows) {
+  Cycle& c = *static_cast<Cycle*>(handle);
+  c.smp_on = on != 0 && c.smp_block > 0 && rows != nullptr;
+  c.smp_k = k;
+  c.smp_rows = rows;
 }
 
 // Manual control's law (sctc_manual and its _work, the arrays bound to its inputs

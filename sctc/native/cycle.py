@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import ctypes
 import logging
+import time
 from collections.abc import Callable
 from pathlib import Path
 
@@ -29,6 +30,7 @@ from sctc.control.stack import ControllerStack, StackOutput
 from sctc.control.whole_body import BaseCommand
 from sctc.ir import ControllerParams
 from sctc.native.build import NativeUnavailable, load
+from sctc.sim.liquid import BLOCK_STEPS, LiquidCosim
 from sctc.sim.simulation import Simulation
 
 _LOG = logging.getLogger("sctc.native")
@@ -152,9 +154,11 @@ class NativeCycle:
         self._ready: ControllerParams | None = None  # params the compiled cycle may run with
         self._last: StackOutput | None = None
         self.native_cycles = 0
+        self.native_s = 0.0  # [s] wall time in the compiled calls of manual_run
         self.python_cycles = 0
         self._step_on_trip = True
         self._ovr: np.ndarray | None = None  # the chair's override state (bind_override)
+        self._liquid: LiquidCosim | None = None  # whose containers it samples (bind_liquid)
         # the override of a cycle this finishes in Python (BaseOverride.apply, bound)
         self.override: Callable[[StackOutput], StackOutput] | None = None
 
@@ -184,6 +188,30 @@ class NativeCycle:
         self._manual_law = law
         self._mS = np.zeros(3)
 
+    def bind_liquid(self, liquid: LiquidCosim) -> None:
+        """Let the compiled cycle take the co-simulated liquid's samples of its containers
+        (``LiquidCosim.after_step``) while :meth:`sample` is on."""
+        pos, quat = liquid.sampling_indices
+        idx = (_ints(pos), _ints(quat))
+        self._keep.append(idx)
+        self._dll.sctc_cycle_set_sampler(
+            self._handle, BLOCK_STEPS, liquid.sub, len(pos), len(quat), idx[0], idx[1]
+        )
+        self._liquid = liquid
+
+    def sample(self, on: bool) -> bool:
+        """Turn the liquid's sampling on (from its current step, into its current block) or
+        off; True if it is on."""
+        liq = self._liquid
+        if liq is None or (on and liq._parked):
+            on = False
+        rows = liq.sample_rows() if on and liq is not None else None
+        k = liq.k if liq is not None else 0
+        self._dll.sctc_cycle_sample(
+            self._handle, 1 if on else 0, k, None if rows is None else rows.ctypes.data
+        )
+        return on
+
     def ready(self, params: ControllerParams) -> bool:
         """True if the next cycle can run compiled with ``params`` (as :meth:`step` would)."""
         st = self.stack
@@ -204,6 +232,7 @@ class NativeCycle:
         """Up to ``n`` cycles of manual control from cycle ``k0`` (``sctc_manual_run``):
         (return code, cycles done). Needs :meth:`bind_override` and :meth:`bind_manual`."""
         st, S = self.stack, self._mS
+        t0 = time.perf_counter()
         S[2] = 1.0 if st._hand_ramping else 0.0
         rc = self._dll.sctc_manual_run(
             self._handle,
@@ -220,6 +249,7 @@ class NativeCycle:
         )
         st._hand_ramping = S[2] != 0.0
         done = int(S[0])
+        self.native_s += time.perf_counter() - t0
         self.native_cycles += done
         if done or rc == 1:
             self._last = None

@@ -21,6 +21,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import time
 from pathlib import Path
 from typing import TYPE_CHECKING, NamedTuple
 
@@ -227,6 +228,7 @@ class NativeRuntime:
         self.S = np.zeros(N_SLOTS)
         self._S = _ptr(self.S)
         self.native_cycles = 0
+        self.native_s = 0.0  # [s] wall time in the compiled calls (run)
         self.handed_back: collections.Counter[str] = collections.Counter()
         self._ptrs: tuple[int | None, int | None, int | None, int | None]
         if nc is not None:
@@ -267,6 +269,7 @@ class NativeRuntime:
         and measured state are already read) with the controller ``params``. Afterwards the
         Python runtime's and stack's state is the one the cycles left."""
         rt, nc, S = self.rt, self.nc, self.S
+        t0 = time.perf_counter()
         S[S_TIME], S[S_TPHASE], S[S_CYCLE] = rt.time, rt.t_phase, rt.cycle
         H_tar, F, hn, hg = self._ptrs
         if nc is not None:
@@ -310,6 +313,7 @@ class NativeRuntime:
                 self._S,
             )
         done = int(S[S_DONE])
+        self.native_s += time.perf_counter() - t0
         self.native_cycles += done
         if code != ALL_DONE:
             self.handed_back[_REASONS.get(code, str(code))] += 1

@@ -354,6 +354,32 @@ class LiquidCosim:
         if j == BLOCK_STEPS - 1:
             self._exchange()
 
+    def sample_rows(self) -> np.ndarray:
+        """The block buffer the main model fills now ((rows, 7 * containers): positions,
+        then quaternions), for the compiled cycle's sampling (``sctc_cycle_sample``)."""
+        rows = self.ch.ctrl[self._fill, 0]
+        if not rows.flags["C_CONTIGUOUS"]:
+            raise ValueError("the liquid's block buffer must be C-contiguous")
+        return rows
+
+    @property
+    def sampling_indices(self) -> tuple[np.ndarray, np.ndarray]:
+        """Flat indices into ``xpos`` and ``xquat`` of the containers' poses, in the order
+        ``after_step`` records them."""
+        return self._pos_src, self._quat_src
+
+    def after_steps(self, n: int) -> None:
+        """``n`` steps whose samples the compiled cycle took (none of them with a parked
+        container, none past the block's end): counted, and at the block's end exchanged,
+        as ``n`` calls of :meth:`after_step` would."""
+        if n <= 0:
+            return
+        if self._parked or self.k % BLOCK_STEPS + n > BLOCK_STEPS:
+            raise ValueError("compiled liquid samples must stay within one unparked block")
+        self.k += n
+        if self.k % BLOCK_STEPS == 0:
+            self._exchange()
+
     def _exchange(self) -> None:
         ch = self.ch
         if ch.busy:

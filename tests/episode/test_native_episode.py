@@ -99,3 +99,30 @@ def test_manual_modes_and_drive_compiled_equal_python():
     moved = np.linalg.norm(base[t > 7.5, :2] - base[(t > 4.6) & (t < 4.7)][0, :2], axis=1)
     assert moved.max() > 0.1  # the chair drove [m]
     assert not a.trips and a._base.now == (0.0, 0.0)  # and its drive ramped to a stop
+
+
+def test_pour_with_the_liquid_sampled_compiled_equals_python():
+    """The pour, the liquid co-simulated: the compiled cycle takes the liquid's samples of
+    the containers (``sctc_cycle_sample``) and runs to the block's end; the liquid, the log
+    and the state equal the Python cycle's, bit for bit."""
+
+    def run(native: bool) -> Episode:
+        ep = Episode(
+            "pour_water", make_user("semg", 1), "shared", 1, max_time_s=12.0, native=native
+        )
+        while ep.advance():
+            pass
+        return ep
+
+    a, b = run(True), run(False)
+    liq = a.sim.liquid
+    assert a._nrt is not None and a._nrt.nc._liquid is liq
+    assert a._nrt.native_cycles > 0.8 * a.k
+    assert liq.k == b.sim.liquid.k and liq.skipped == b.sim.liquid.skipped
+    assert liq.skipped < liq.k // 40  # the liquid moved: most blocks were stepped
+    assert a.rec.events == b.rec.events
+    for col, va in a.rec.rows.items():
+        assert np.array_equal(np.asarray(va), np.asarray(b.rec.rows[col]), equal_nan=True), col
+    assert np.array_equal(a.sim.data.qpos, b.sim.data.qpos)
+    assert np.array_equal(a.sim.model.geom_pos, b.sim.model.geom_pos)  # the spheres drawn
+    assert np.array_equal(a.sim.data.xfrc_applied, b.sim.data.xfrc_applied)
