@@ -117,7 +117,9 @@ def library(cache_dir: Path | None = None, source_file: Path = SOURCE) -> Path:
         raise NativeUnavailable(f"proxsuite's C++ headers are not under {tc.includes[0]}")
     source = source_file.read_text()
     name = f"sctc_{source_file.stem}"
-    key = "\n".join([source, " ".join(command(tc, source_file, Path("o"))), tc.versions])
+    # the source's text, not its path: another checkout of the same source reuses the build
+    flags = command(tc, Path(source_file.name), Path("o"))
+    key = "\n".join([source, " ".join(flags), tc.versions])
     digest = hashlib.sha1(key.encode()).hexdigest()[:16]
     folder = cache_dir or Path(tempfile.gettempdir()) / "sctc-native"
     lib = folder / f"{name}_{digest}.so"
