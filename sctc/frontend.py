@@ -6,14 +6,14 @@ from pathlib import Path
 from typing import NamedTuple
 
 from sctc import ir
-from sctc.analyze import units as U
-from sctc.analyze.deep import deep_lint
 from sctc.analyze.lint import check_block_names, lint
 from sctc.analyze.plausible import check_plausible
 from sctc.analyze.program import Program, load_program
 from sctc.diagnostics import Diagnostic, error, sort_key
+from sctc.ir import units as U
 from sctc.lower.skill import lower_skill
 from sctc.objects.db import ObjectDB, load_db_checked
+from sctc.verify.deep import deep_lint
 
 
 class CheckResult(NamedTuple):
@@ -45,7 +45,7 @@ def _raw_sources(path: str | Path) -> dict[str, str]:
 
 def _geometry(path, db, skill: ir.Skill, extra_roots) -> list[Diagnostic]:
     """The geometric checks, in the skill's scene, with frames from the bound objects."""
-    from sctc.analyze.geometric import check_geometry, world_for
+    from sctc.verify.geometric import check_geometry, world_for
 
     base, classes = world_for(skill)
     if classes:

@@ -9,6 +9,7 @@ followed with a budget, so an anchor bomb ends in a diagnostic, not in memory ex
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import yaml
 from yaml.constructor import SafeConstructor
@@ -38,7 +39,9 @@ class YamlError(SctcError):
 class LV:
     """A located YAML value: ``value`` is a scalar, a list of LV, or a dict str -> LV."""
 
-    value: object
+    # a scalar, a list of LV or a dict str -> LV: callers test is_map / is_list first, which
+    # the type checker cannot follow, hence Any
+    value: Any
     span: Span
     keys: tuple[tuple[str, Span], ...] = ()  # for mappings: where each key is written
 
@@ -48,10 +51,10 @@ class LV:
                 return s
         return self.span
 
-    def get(self, key: str, default: object = None) -> LV | None:
+    def get(self, key: str, default: LV | None = None) -> LV | None:
         if isinstance(self.value, dict):
-            return self.value.get(key, default)  # type: ignore[return-value]
-        return default  # type: ignore[return-value]
+            return self.value.get(key, default)
+        return default
 
     @property
     def is_map(self) -> bool:
@@ -180,7 +183,7 @@ def numbers(
     ):
         diags.append(error(code, f"{where}: expected {n} numbers, got {v.plain()!r}", v.span))
         return (default,) * n
-    return tuple(float(x.value) for x in items)  # type: ignore[arg-type]
+    return tuple(float(x.value) for x in items)
 
 
 def unknown_keys(v: LV, allowed: tuple[str, ...], what: str, code: str, diags: list) -> None:

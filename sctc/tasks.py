@@ -2,29 +2,14 @@
 
 from __future__ import annotations
 
-import itertools
 from pathlib import Path
-from typing import NamedTuple
 
-from sctc import ir
 from sctc.frontend import check_file
+from sctc.objects.binding import Task as Task
+from sctc.objects.binding import bindings as bindings
 from sctc.objects.db import ObjectDB
 from sctc.objects.world import World
 from sctc.paths import skills_dir
-
-
-class Task(NamedTuple):
-    skill: str
-    path: str
-    binding: tuple[tuple[str, str], ...]  # (role, instance)
-    needs_in_hand: tuple[str, ...]  # instances that must be grasped first
-
-    def label(self) -> str:
-        args = ", ".join(f"{r}={i}" for r, i in self.binding)
-        out = f"{self.skill}({args})"
-        if self.needs_in_hand:
-            out += f"  [after grasping {', '.join(self.needs_in_hand)}]"
-        return out
 
 
 def bundled_skills(root: Path | None = None) -> list[Path]:
@@ -52,21 +37,6 @@ def search_path_skills() -> list[Path]:
             if p.resolve() not in seen:
                 seen.append(p.resolve())
     return seen
-
-
-def bindings(skill: ir.Skill, world: World, db: ObjectDB) -> list[Task]:
-    """Every assignment of distinct world instances to the skill's parameters."""
-    options = []
-    for p in skill.parameters:
-        options.append([i for i in world.instances if db.is_a(i.cls, p.cls)])
-    tasks = []
-    for combo in itertools.product(*options):
-        if len({i.name for i in combo}) != len(combo):
-            continue
-        need = tuple(i.name for p, i in zip(skill.parameters, combo) if p.in_hand and not i.in_hand)
-        binding = tuple((p.name, i.name) for p, i in zip(skill.parameters, combo))
-        tasks.append(Task(skill.name, skill.source_path, binding, need))
-    return tasks
 
 
 def available_tasks(

@@ -1,5 +1,6 @@
-"""The package graph of sctc's module-level imports has no cycle. Imports inside functions
-and under ``TYPE_CHECKING`` are not counted: some of them still close cycles."""
+"""The package graph of sctc's imports has no cycle: every import that runs counts, at
+module level or inside a function. Imports under ``TYPE_CHECKING`` never run and are not
+counted (they name types for the checker)."""
 
 import ast
 from collections import defaultdict
@@ -21,10 +22,27 @@ def _package(name: str) -> str:
     return ".".join(name.split(".")[:2])
 
 
-def _edges(mods: dict[str, Path]) -> dict[str, set[str]]:
+def _type_only(tree: ast.AST) -> set[int]:
+    """The nodes under ``if TYPE_CHECKING:``."""
+    out: set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If):
+            t = node.test
+            name = t.id if isinstance(t, ast.Name) else getattr(t, "attr", None)
+            if name == "TYPE_CHECKING":
+                out.update(id(n) for sub in node.body for n in ast.walk(sub))
+    return out
+
+
+def _edges(mods: dict[str, Path], module_level: bool = False) -> dict[str, set[str]]:
     g: dict[str, set[str]] = defaultdict(set)
     for name, path in mods.items():
-        for node in ast.parse(path.read_text()).body:  # module level only
+        tree = ast.parse(path.read_text())
+        skip = _type_only(tree)
+        nodes = tree.body if module_level else ast.walk(tree)
+        for node in nodes:
+            if id(node) in skip:
+                continue
             targets = []
             if isinstance(node, ast.Import):
                 targets = [a.name for a in node.names]
@@ -66,11 +84,32 @@ def test_the_cycle_finder_finds_one():
     assert _cycle({"a": {"b"}, "b": {"c"}}) is None
 
 
-def test_module_level_imports_form_no_cycle_of_packages():
+def test_imports_form_no_cycle_of_packages():
+    """Function-level imports included: a lazy import still ties the packages together."""
     g = _edges(_modules())
     assert g, "no imports found: the walk is broken"
+    top = _edges(_modules(), module_level=True)
+    # the lazy imports are seen: they add edges the module level does not have
+    assert sum(map(len, g.values())) > sum(map(len, top.values()))
     cycle = _cycle(g)
     assert cycle is None, " -> ".join(cycle)
+
+
+def test_the_pipeline_runs_one_way():
+    """Each stage imports only the stages before it (and the shared data): the front end
+    never reaches into code generation or the runtime, the runtime never into the episode."""
+    g = _edges(_modules())
+    later = {
+        "sctc.parse": {"sctc.analyze", "sctc.lower", "sctc.verify", "sctc.codegen"},
+        "sctc.analyze": {"sctc.lower", "sctc.verify", "sctc.codegen", "sctc.runtime"},
+        "sctc.lower": {"sctc.verify", "sctc.codegen", "sctc.runtime"},
+        "sctc.codegen": {"sctc.runtime", "sctc.native", "sctc.episode"},
+        "sctc.runtime": {"sctc.episode", "sctc.users", "sctc.study"},
+        "sctc.control": {"sctc.sim", "sctc.native", "sctc.runtime", "sctc.episode"},
+        "sctc.ir": {"sctc.parse", "sctc.analyze", "sctc.lower", "sctc.codegen", "sctc.runtime"},
+    }
+    for stage, ahead in later.items():
+        assert not (g.get(stage, set()) & ahead), (stage, sorted(g[stage] & ahead))
 
 
 def test_the_controllers_and_the_simulation_share_the_robot_not_each_other():

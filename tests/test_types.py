@@ -13,6 +13,8 @@ CHECKED = [
     "sctc/control",
     "sctc/describe.py",
     "sctc/errors.py",
+    "sctc/ir",
+    "sctc/located_yaml.py",
     "sctc/lsp",
     "sctc/native",
     "sctc/parse",
@@ -23,6 +25,7 @@ CHECKED = [
     "sctc/tablet",
     "sctc/users",
     "sctc/viz",
+    "sctc/yamlskill",
 ]
 
 

@@ -13,8 +13,8 @@ import math
 from collections.abc import Iterator
 
 from sctc import ir
-from sctc.analyze import units as U
 from sctc.diagnostics import Diagnostic, warning
+from sctc.ir import units as U
 
 TAU = 2.0 * math.pi
 GRAVITY = 9.81  # [m/s^2]

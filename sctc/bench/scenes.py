@@ -9,11 +9,11 @@ import time
 import mujoco
 import numpy as np
 
-from sctc.control.loop import run_closed_loop
 from sctc.control.spatial import skew
 from sctc.control.stack import ControllerStack
 from sctc.ir import ControllerParams, HandCommand
 from sctc.native.cycle import NativeCycle
+from sctc.native.loop import run_closed_loop
 from sctc.sim.scene import load_scene
 from sctc.sim.simulation import Simulation
 

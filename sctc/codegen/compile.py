@@ -62,12 +62,6 @@ class CompiledSkill:
     def initial(self) -> int:
         return next(i for i, p in enumerate(self.phases) if p.initial)
 
-    def bind(self, world, ee_pose, config=None):
-        """Shortcut for :func:`sctc.runtime.bind` (``world``: :class:`sctc.runtime.World`)."""
-        from sctc.runtime.step import RuntimeConfig, bind
-
-        return bind(self, world, ee_pose, config or RuntimeConfig())
-
     def content_hash(self) -> str:
         """Hash of the serialized functions and metadata (keys the C build cache)."""
         h = hashlib.sha256(self.source_hash.encode())

@@ -3,9 +3,9 @@
 from sctc.episode.config import EpisodeConfig
 from sctc.episode.episode import Episode
 from sctc.episode.manual import MODES, ManualConfig, ManualControl
-from sctc.episode.observation import Command, Observation, User
 from sctc.episode.run import CONTROLS, EpisodeError, EpisodeResult, resolve_task, run_episode
 from sctc.episode.tasks import TASKS, TaskSpec, default_tasks
+from sctc.users.observation import Command, Observation, User
 
 __all__ = [
     "CONTROLS",

@@ -23,7 +23,6 @@ from sctc.episode.config import EpisodeConfig, episode_config
 from sctc.episode.exchange import Exchange
 from sctc.episode.grasp_sense import GraspSense
 from sctc.episode.manual import MODES, ManualControl, from_skill
-from sctc.episode.observation import Command, User
 from sctc.episode.override import DRIVE_ACCEL, BaseOverride
 from sctc.episode.params import controller_params
 from sctc.episode.perception import InHand, Perception, pose_errors
@@ -46,6 +45,7 @@ from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World
 from sctc.sim import SimulationWarning, is_held
 from sctc.sim.limits import SINGULAR, JointLimitWatch, SingularityWatch
 from sctc.sim.user import KeepOut
+from sctc.users.observation import Command, User
 
 _LOG = logging.getLogger("sctc.episode")
 CONTROLS = ("shared", "manual")

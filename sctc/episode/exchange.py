@@ -12,11 +12,11 @@ import dataclasses
 import numpy as np
 
 from sctc.control.parking import Parking
-from sctc.episode.mapping import phase_mapping
-from sctc.episode.observation import Observation
 from sctc.episode.outcomes import seen_outcomes
 from sctc.episode.params import controller_params
 from sctc.ir import ControllerParams
+from sctc.runtime.mapping import phase_mapping
+from sctc.users.observation import Observation
 
 
 class Exchange:

@@ -13,10 +13,10 @@ import numpy as np
 
 from sctc.control.compiled import Buffered, native_library
 from sctc.control.manual_law import MANUAL_CFG, build_manual
-from sctc.episode.mapping import twist
 from sctc.ir import ControllerParams, HandCommand
+from sctc.runtime.mapping import twist
+from sctc.users.observation import MODES
 
-MODES: tuple[str, ...] = ("translation", "rotation", "fingers", "wheelchair")
 _LIVE, _RIDE, _DT = (MANUAL_CFG.index(n) for n in ("live", "ride", "dt"))
 
 

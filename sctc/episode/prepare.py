@@ -11,7 +11,6 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 
 from sctc import artifact
-from sctc.analyze import units as U
 from sctc.codegen import compile_skill
 from sctc.codegen.compile import CompiledSkill
 from sctc.diagnostics import has_errors, read_sources, render_text, sort_key
@@ -23,6 +22,7 @@ from sctc.episode.vary import apply as apply_offsets
 from sctc.errors import SctcError
 from sctc.frontend import check_file
 from sctc.ir import HandCommand
+from sctc.ir import units as U
 from sctc.native.build import NativeUnavailable
 from sctc.native.cycle import native_cycle
 from sctc.native.skill import NativeRuntime

@@ -7,9 +7,9 @@ from pathlib import Path
 
 from sctc.episode.config import EpisodeConfig
 from sctc.episode.episode import CONTROLS, Episode
-from sctc.episode.observation import Command, Observation, User
 from sctc.episode.prepare import EpisodeError, EpisodeResult, load_skill, resolve_task
 from sctc.episode.tasks import TaskSpec
+from sctc.users.observation import Command, Observation, User
 
 __all__ = ["CONTROLS", "EpisodeError", "EpisodeResult", "load_skill", "resolve_task", "run_episode"]
 

@@ -22,7 +22,6 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from sctc.analyze import units as U
 from sctc.diagnostics import Diagnostic, did_you_mean, error
 from sctc.episode.liquid import Container
 from sctc.episode.outcomes import (
@@ -38,6 +37,7 @@ from sctc.episode.tasks import TaskSpec
 from sctc.episode.vary import VaryGroup
 from sctc.errors import SctcError
 from sctc.ir import Span
+from sctc.ir import units as U
 from sctc.located_yaml import LV, YamlError, load_located, unknown_keys
 from sctc.objects.db import ObjectDB, load_db_checked, parse_quantity
 from sctc.objects.world import World, load_world

@@ -17,8 +17,8 @@ from __future__ import annotations
 
 import time
 
-from sctc.episode.observation import Command
 from sctc.sim import Simulation
+from sctc.users.observation import Command
 
 HOLD_S = 0.25  # [s] a key press holds its channel this long (key repeat keeps it held)
 KEYS: dict[str, tuple[int, float]] = {

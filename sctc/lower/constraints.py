@@ -6,9 +6,9 @@ import dataclasses
 import math
 
 from sctc import ir
-from sctc.analyze import units as U
 from sctc.analyze.plausible import implausible
 from sctc.diagnostics import did_you_mean, error
+from sctc.ir import units as U
 from sctc.lower.exprs import span_of
 from sctc.lower.scope import ResolveError, moves_with_ee
 from sctc.parse import ast as A

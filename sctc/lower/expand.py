@@ -83,8 +83,8 @@ def bind_args(
                 diags.append(error("duplicate-argument", f"`{a.key}` is given twice", use.span))
                 return None
             bound[a.key] = a.value
-    from sctc.analyze import units as U
     from sctc.analyze.plausible import implausible
+    from sctc.ir import units as U
 
     for p in block.params:
         if p.type != "frame" and p.type not in U.TYPE_DIMS:

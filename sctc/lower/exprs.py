@@ -5,8 +5,8 @@ from __future__ import annotations
 import math
 
 from sctc import ir
-from sctc.analyze import units as U
 from sctc.diagnostics import Diagnostic, error, warning
+from sctc.ir import units as U
 from sctc.lower.scope import AXES, DOF_ALIASES, ResolveError, Scope
 from sctc.parse import ast as A
 

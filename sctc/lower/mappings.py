@@ -5,8 +5,8 @@ from __future__ import annotations
 import dataclasses
 
 from sctc import ir
-from sctc.analyze import units as U
 from sctc.diagnostics import did_you_mean, error
+from sctc.ir import units as U
 from sctc.lower.exprs import span_of
 from sctc.lower.scope import ResolveError
 from sctc.parse import ast as A

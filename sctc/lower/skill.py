@@ -6,9 +6,9 @@ import dataclasses
 import hashlib
 
 from sctc import ir
-from sctc.analyze import units as U
 from sctc.analyze.plausible import implausible
 from sctc.diagnostics import Diagnostic, did_you_mean, error, warning
+from sctc.ir import units as U
 from sctc.lower.constraints import ConstraintLowering
 from sctc.lower.controller import KEEP_HAND, ControllerLowering
 from sctc.lower.expand import Flat, phase_statements

@@ -8,8 +8,8 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from sctc.analyze import units as U
 from sctc.diagnostics import Diagnostic
+from sctc.ir import units as U
 from sctc.parse import ast as A
 
 _WORD = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*)*")

@@ -2,7 +2,7 @@
 
 ``NativeCycle`` runs ``ControllerStack.step`` with ``Simulation.state/apply/step`` in one C++
 call per cycle, on the stack's own buffers: the same simulation as the Python cycle, bit for
-bit, in about two thirds of the time. ``sctc.sim.runner.run_closed_loop`` uses it where it can
+bit, in about two thirds of the time. ``sctc.native.loop.run_closed_loop`` uses it where it can
 be built (a C++ compiler and the pin and mujoco wheels' headers), the Python cycle otherwise.
 """
 

@@ -336,16 +336,12 @@ class NativeRuntime:
 
     def projection(self):
         """The projection result a ``RESULT`` return left (for ``BoundSkill.resume``)."""
-        from sctc.runtime.projection import ProjectionResult
-
         pj, S = self.rt.projectors[self.rt.phase_index], self.S
         status = STATUS[int(S[S_STATUS])]
         on_him = S[S_ONHIM] != 0.0
         if not on_him:
             pj._trust = float(S[S_TRUST])
-        return ProjectionResult(
-            pj.H_im if on_him else pj.H_k, int(S[S_ITERS]), float(pj.vh[0]), (), status
-        )
+        return pj.result(pj.H_im if on_him else pj.H_k, int(S[S_ITERS]), float(pj.vh[0]), status)
 
     def resume(self, code: int):
         """Finish in Python the cycle handed back with ``code`` (TRANSITION, RELAXED or

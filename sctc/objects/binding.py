@@ -4,10 +4,12 @@ Each parameter ``role: class`` takes an instance whose class is that class or de
 it; an ``in hand`` parameter prefers the instance the world puts in the hand. Explicit
 choices (``--bind role=instance``) come first. Two instances never share a role, an
 ambiguous choice is a diagnostic naming the candidates and how to choose, never a guess.
+:func:`bindings` lists every assignment (the tablet's task list, the geometric lint's worlds).
 """
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Mapping, Sequence
 from typing import NamedTuple
 
@@ -128,3 +130,32 @@ def bind_roles(
         taken[fits[0].name] = p.name
     roles = tuple((p.name, out[p.name]) for p in skill.parameters if p.name in out)
     return Binding(roles, tuple(diags))
+
+
+class Task(NamedTuple):
+    skill: str
+    path: str
+    binding: tuple[tuple[str, str], ...]  # (role, instance)
+    needs_in_hand: tuple[str, ...]  # instances that must be grasped first
+
+    def label(self) -> str:
+        args = ", ".join(f"{r}={i}" for r, i in self.binding)
+        out = f"{self.skill}({args})"
+        if self.needs_in_hand:
+            out += f"  [after grasping {', '.join(self.needs_in_hand)}]"
+        return out
+
+
+def bindings(skill: ir.Skill, world: World, db: ObjectDB) -> list[Task]:
+    """Every assignment of distinct world instances to the skill's parameters."""
+    options = []
+    for p in skill.parameters:
+        options.append([i for i in world.instances if db.is_a(i.cls, p.cls)])
+    tasks = []
+    for combo in itertools.product(*options):
+        if len({i.name for i in combo}) != len(combo):
+            continue
+        need = tuple(i.name for p, i in zip(skill.parameters, combo) if p.in_hand and not i.in_hand)
+        binding = tuple((p.name, i.name) for p, i in zip(skill.parameters, combo))
+        tasks.append(Task(skill.name, skill.source_path, binding, need))
+    return tasks

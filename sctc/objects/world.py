@@ -20,17 +20,19 @@ object's grasp frame) or ``{in_hand: OBJECT}`` (held through a real contact gras
 from __future__ import annotations
 
 import os
-import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 
-from sctc.analyze import units as U
 from sctc.diagnostics import Diagnostic, did_you_mean, error
 from sctc.ir import IDENTITY, Pose, Span
+from sctc.ir import units as U
 from sctc.located_yaml import LV, YamlError, load_located, numbers, unknown_keys
 from sctc.objects.db import ObjectDB, Property, load_db, parse_quantity
-from sctc.paths import SCENES, models_dir, scene_path
+from sctc.objects.scene_info import scene_bodies as scene_bodies
+from sctc.objects.scene_info import scene_objects as scene_objects
+from sctc.objects.world_types import Instance as Instance
+from sctc.objects.world_types import World as World
+from sctc.objects.world_types import WorldStart as WorldStart
+from sctc.paths import SCENES, models_dir
 
 WORLD_KEYS = ("scene", "wheelchair", "objects", "start")
 INSTANCE_KEYS = ("class", "xyz", "rpy", "in_hand", "params")
@@ -52,60 +54,6 @@ _PARAM_DIMS: dict[str, tuple[U.Dim, ...]] = {
 }
 
 
-@dataclass(frozen=True)
-class Instance:
-    """An object of the world. ``cls`` is the class its frames and properties come from:
-    the class as written, or ``<class>@<name>`` when the instance sets its own ``params``
-    (``base_cls`` is then the class as written). ``built``: made from the class's model,
-    not one of the base scene's own objects."""
-
-    name: str
-    cls: str
-    pose: Pose = IDENTITY
-    in_hand: bool = False
-    span: Span | None = None  # where the instance is written
-    base_cls: str = ""
-    built: bool = False
-
-    @property
-    def written_cls(self) -> str:
-        return self.base_cls or self.cls
-
-
-@dataclass(frozen=True)
-class WorldStart:
-    """How an episode in this world starts: ``kind`` is ``home``, ``arm`` (``arm_q`` [rad]),
-    ``before`` (the hand ``back`` [m] behind ``instance``'s grasp frame) or ``in_hand``."""
-
-    kind: str = "home"
-    instance: str | None = None
-    back: float = 0.15
-    arm_q: tuple[float, ...] | None = None
-    span: Span | None = None
-
-
-@dataclass(frozen=True)
-class World:
-    path: str
-    scene: str | None
-    wheelchair: Pose
-    instances: tuple[Instance, ...]
-    start: WorldStart | None = None
-    # the object classes with the instances' own (``<class>@<name>``); None: the one loaded
-    db: ObjectDB | None = field(default=None, compare=False, repr=False)
-
-    @property
-    def built(self) -> tuple[Instance, ...]:
-        """The instances built from their classes' models."""
-        return tuple(i for i in self.instances if i.built)
-
-    def instance(self, name: str) -> Instance:
-        for i in self.instances:
-            if i.name == name:
-                return i
-        raise KeyError(name)
-
-
 def resolve_world_path(name_or_path: str, near: Path | None = None) -> Path:
     """A path (relative to the folder ``near``, else to the current one), or the name of a
     world in a ``$SCTC_PATH`` root's ``worlds/`` or the bundled ones (``kitchen`` ->
@@ -125,43 +73,6 @@ def resolve_world_path(name_or_path: str, near: Path | None = None) -> Path:
 
 def bundled_worlds() -> tuple[str, ...]:
     return tuple(sorted(p.stem for p in (models_dir() / "worlds").glob("*.yaml")))
-
-
-@lru_cache(maxsize=16)
-def scene_bodies(scene: str) -> frozenset[str]:
-    """Every body name of scene ``scene``'s MJCF and the files it includes (read without
-    compiling it): the names an object built into the scene may not take."""
-    out: set[str] = set()
-
-    def walk(path: Path, depth: int) -> None:
-        try:
-            root = ET.parse(path).getroot()
-        except (OSError, ET.ParseError):
-            return
-        out.update(b.get("name") or "" for b in root.iter("body"))
-        if depth < 8:
-            for inc in root.iter("include"):
-                walk(path.parent / (inc.get("file") or ""), depth + 1)
-
-    walk(scene_path(scene), 0)
-    out.discard("")
-    return frozenset(out)
-
-
-@lru_cache(maxsize=16)
-def scene_objects(scene: str) -> dict[str, str]:
-    """The objects scene ``scene`` lets a world place: instance -> class (read from its MJCF
-    without compiling it). Empty for the robot alone."""
-    path = scene_path(scene)
-    try:
-        root = ET.parse(path).getroot()
-    except (OSError, ET.ParseError):
-        return {}
-    for text in root.iter("text"):
-        if text.get("name") == "sctc.objects":
-            pairs = (item.split(":", 1) for item in (text.get("data") or "").split())
-            return {name: cls for name, cls in pairs}
-    return {}
 
 
 def _pose(v: LV, where: str, diags: list[Diagnostic]) -> Pose:

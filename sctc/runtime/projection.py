@@ -162,6 +162,10 @@ class Projector:
         hard_c = {r.index: r.priority for r in phase.rows if r.hard}
         self.relax_order = sorted(hard_c, key=lambda i: (hard_c[i], -i))
 
+    def result(self, H: np.ndarray, iters: int, violation: float, status: str) -> ProjectionResult:
+        """A projection's result as this projector reports it (the compiled runtime's too)."""
+        return ProjectionResult(H, iters, violation, (), status)
+
     def _make_qp(self, n: int, m: int) -> proxsuite.proxqp.dense.QP:
         return make_qp(n, m, self.cfg)
 

@@ -19,7 +19,6 @@ from pathlib import Path
 import numpy as np
 
 from sctc.episode import Command, Episode, EpisodeError
-from sctc.episode.observation import Observation
 from sctc.episode.override import BaseOverride
 from sctc.episode.perception import pose_matrix
 from sctc.episode.start import start_at_home
@@ -30,6 +29,7 @@ from sctc.tablet.protocol import DEVICES, Message
 from sctc.tablet.snapshot import SceneView, snapshot
 from sctc.tablet.tasks import TaskEntry, task_entries
 from sctc.tablet.words import phase_words, subject
+from sctc.users.observation import Observation
 
 DRIVE_SPEED = 0.3  # [m/s] wheelchair forward speed at full x1 (drive mode)
 DRIVE_YAW = 0.5  # [rad/s] yaw rate at full x2

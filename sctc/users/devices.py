@@ -29,7 +29,7 @@ def _require(module: str, package: str, device: str):
 
 
 def _command(channels, trigger: bool, switch: bool):
-    from sctc.episode.observation import Command
+    from sctc.users.observation import Command
 
     return Command(tuple(float(np.clip(c, -1.0, 1.0)) for c in channels), trigger, switch)
 

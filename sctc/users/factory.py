@@ -50,7 +50,7 @@ def make_user(spec: str, seed: int = 0):
 
         return ReplayUser.from_file(arg)
     if kind == "device" and arg:
-        from sctc import devices
+        from sctc.users import devices
 
         return devices.open_device(arg)
     raise ValueError(f"unknown user {spec!r}: use one of {', '.join(USER_SPECS)}")

@@ -6,6 +6,9 @@ from typing import NamedTuple, Protocol
 
 import numpy as np
 
+# manual control's modes, in the order the head switch cycles through them
+MODES: tuple[str, ...] = ("translation", "rotation", "fingers", "wheelchair")
+
 
 class Observation(NamedTuple):
     """What a user sees at one decision instant (the scene and the tablet's phase).

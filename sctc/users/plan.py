@@ -150,7 +150,7 @@ class PlanIntent:
         """The observation as under shared control, with the plan in the runtime's place:
         the plan's phase, exits, mapping and target. The user sees the real hand trail the
         plan's target, and waits for it as it waits for a template's hand."""
-        from sctc.episode.mapping import phase_mapping
+        from sctc.runtime.mapping import phase_mapping
 
         rt = self.plan
         ph = rt.skill.phases[rt.phase_index]

@@ -5,17 +5,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from sctc.episode.manual import MODES  # manual control, in switch order
 from sctc.users.experience import REGULAR, Experience
 from sctc.users.geometry import channels_for, ee_twist
 from sctc.users.intents import Intent, TaskIntent
 from sctc.users.interface import InputModel
+from sctc.users.observation import MODES  # manual control, in switch order
 from sctc.users.profiles import Profile
 from sctc.users.tasks import make_intent
 
 
 def _command(channels, trigger: bool, switch_mode: bool = False):
-    from sctc.episode.observation import Command
+    from sctc.users.observation import Command
 
     return Command(tuple(float(c) for c in channels), bool(trigger), bool(switch_mode))
 
@@ -167,7 +167,7 @@ class SimulatedUser:
         return bool(getattr(getattr(it, "goal", it), "gave_up", False))
 
     def act(self, obs):
-        """The command for observation ``obs`` (``sctc.episode.observation.Command``)."""
+        """The command for observation ``obs`` (``sctc.users.observation.Command``)."""
         k = self.experience.gain_scale
         it = self.intent(obs, k * self.profile.gain_pos, k * self.profile.gain_rot)
         self.last_intent = it

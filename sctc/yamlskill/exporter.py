@@ -11,9 +11,9 @@ from __future__ import annotations
 import yaml
 
 from sctc import fmt
-from sctc.analyze import units as U
 from sctc.errors import SctcError
 from sctc.ir import DOFS
+from sctc.ir import units as U
 from sctc.parse import ast as A
 
 
@@ -212,8 +212,8 @@ def _phase(p: A.PhaseDef) -> dict:
             "by": _si(a.by),
             "within": _si(a.within),
         }
-    for a in (s for s in p.body if isinstance(s, A.AutoDriveStmt)):
-        d["auto_drive"] = {"to": list(a.target.parts), "within": _si(a.within)}
+    for ad in (s for s in p.body if isinstance(s, A.AutoDriveStmt)):
+        d["auto_drive"] = {"to": list(ad.target.parts), "within": _si(ad.within)}
     cons = []
     for s in p.body:
         if isinstance(s, A.ConstrainStmt):

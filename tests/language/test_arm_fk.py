@@ -3,7 +3,7 @@
 import casadi as ca
 import numpy as np
 
-from sctc.analyze.reach import _arm_model, _ik_pose, arm_fk
+from sctc.verify.reach import _arm_model, _ik_pose, arm_fk
 
 
 def test_symbolic_forward_kinematics_matches_pinocchio():

@@ -178,8 +178,8 @@ def test_arm_reach_is_the_controllers_robot_model():
     sctc.control.dynamics, which imports the simulation): the same numbers."""
     np = pytest.importorskip("numpy")
     pin = pytest.importorskip("pinocchio")
-    from sctc.analyze.reach import arm_reach
     from sctc.control.dynamics import RobotModel
+    from sctc.verify.reach import arm_reach
 
     robot = RobotModel()
     pin.forwardKinematics(robot.model, robot.data, np.zeros(robot.model.nq))

@@ -10,10 +10,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from sctc.analyze import units as U
 from sctc.episode.perception import pose_matrix
 from sctc.episode.prepare import start_plan
 from sctc.episode.tasks import TaskSpec
+from sctc.ir import units as U
 from sctc.objects.db import load_db, load_db_checked
 from sctc.objects.expr import ExprError, Quantity, evaluate
 from sctc.objects.world import load_world

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from sctc.control import ControllerStack
-from sctc.control.loop import run_closed_loop
 from sctc.control.spatial import skew
 from sctc.episode.start import start_in_hand
 from sctc.ir import ControllerParams, HandCommand
+from sctc.native.loop import run_closed_loop
 from sctc.sim import Simulation, load_scene
 from sctc.sim.liquid import BLOCK_STEPS, LIQUID_DT, liquid_geoms
 from sctc.sim.simulation import SimulationWarning

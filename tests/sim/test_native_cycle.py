@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 
 from sctc.control import ControllerStack
-from sctc.control.loop import run_closed_loop
 from sctc.ir import ControllerParams, HandCommand, WholeBodyBounds
 from sctc.native.build import NativeUnavailable, library
 from sctc.native.cycle import NativeCycle, native_cycle
+from sctc.native.loop import run_closed_loop
 from sctc.sim import Simulation, SimulationWarning, load_scene
 
 

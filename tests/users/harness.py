@@ -7,12 +7,12 @@ from __future__ import annotations
 import numpy as np
 
 from sctc.codegen import compile_skill
-from sctc.episode.mapping import phase_mapping
-from sctc.episode.observation import Observation
 from sctc.frontend import check_file
 from sctc.paths import skills_dir
 from sctc.runtime import UserInput, World, bind
+from sctc.runtime.mapping import phase_mapping
 from sctc.runtime.se3 import euler_pose, inv
+from sctc.users.observation import Observation
 
 _COMPILED: dict = {}
 

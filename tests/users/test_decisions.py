@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from harness import ManualPourLoop, PourLoop, compiled
 
-from sctc.episode.observation import Observation
 from sctc.users import SPACEMOUSE, Intent, SimulatedUser, make_user
 from sctc.users.geometry import channels_for, ee_twist
+from sctc.users.observation import Observation
 
 
 def test_least_squares_drives_towards_goal():

@@ -6,8 +6,7 @@ import importlib.util
 
 import pytest
 
-from sctc import devices
-from sctc.users import make_user
+from sctc.users import devices, make_user
 
 
 @pytest.mark.parametrize(

@@ -8,8 +8,8 @@ import math
 import numpy as np
 from harness import PourLoop
 
-from sctc.episode.observation import Command
 from sctc.users import make_user
+from sctc.users.observation import Command
 
 POUR_POSTURE = math.radians(70.0)  # [rad] pour_ref: tip_goal tipped towards the mug
 LIMIT = 0.4  # [rad] Listing 2, past the pouring posture
