@@ -117,3 +117,9 @@ def test_the_controllers_and_the_simulation_share_the_robot_not_each_other():
     assert "sctc.sim" not in g["sctc.control"] or "sctc.control" not in g["sctc.sim"]
     assert "sctc.control" not in g["sctc.sim"]  # the simulation needs no controller
     assert "sctc.robot" in g["sctc.control"] and "sctc.robot" in g["sctc.sim"]
+
+
+def test_no_module_is_over_500_lines():
+    """A module over 500 lines holds more than one thing: split it by what it holds."""
+    long = {n: c for n, p in _modules().items() if (c := len(p.read_text().splitlines())) > 500}
+    assert not long, long
