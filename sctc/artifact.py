@@ -115,7 +115,16 @@ def manifest(skill: CompiledSkill) -> dict:
 
 
 def build(skill: ir.Skill, path: str | os.PathLike, codegen: str | None = None) -> Path:
-    """``sctc compile``: lower ``skill`` (IR) and write its artifact to ``path``."""
+    """``sctc compile``: compile a lowered skill and write its artifact.
+
+    Args:
+        skill: the lowered skill (``sctc.ir.Skill``).
+        path: where to write it (see :func:`write`).
+        codegen: ``"c"`` also stores C source.
+
+    Returns:
+        The path written.
+    """
     from sctc.codegen import compile_skill
 
     return write(compile_skill(skill), path, codegen)
@@ -132,8 +141,19 @@ def _c_source(skill: CompiledSkill) -> str:
 
 
 def write(skill: CompiledSkill, path: str | os.PathLike, codegen: str | None = None) -> Path:
-    """Write ``skill`` to ``path`` (a ``.sctc`` zip, or a directory if ``path`` ends in
-    ``/`` or is an existing directory). ``codegen="c"`` also stores C source."""
+    """Write a compiled skill as an artifact.
+
+    Args:
+        skill: the compiled skill.
+        path: a ``.sctc`` zip, or a directory if it ends in ``/`` or is an existing one.
+        codegen: ``"c"`` also stores the functions' generated C source; None does not.
+
+    Returns:
+        The path written.
+
+    Raises:
+        ArtifactError: ``codegen`` is neither None nor ``"c"``.
+    """
     if codegen not in (None, "c"):
         raise ArtifactError(f"codegen must be None or 'c', got {codegen!r}")
     path = Path(path)
@@ -210,7 +230,20 @@ def build_shared_library(c_source: str, opt: str = "-O1") -> Path:
 
 
 def load(path: str | os.PathLike, use_c: bool = False) -> CompiledSkill:
-    """Load an artifact written by :func:`write` (any working directory)."""
+    """Load an artifact written by :func:`write` (from any working directory).
+
+    Args:
+        path: the ``.sctc`` zip or directory.
+        use_c: evaluate the functions through their generated C, compiled with gcc once and
+            cached by hash (``$SCTC_CACHE`` or ``~/.cache/sctc``).
+
+    Returns:
+        The ``CompiledSkill``, ready for ``sctc.runtime.bind``.
+
+    Raises:
+        ArtifactError: no artifact there, or one of another format; the message says how
+            to rebuild it.
+    """
     path = Path(path).resolve()
     if not path.exists():
         raise ArtifactError(
@@ -280,7 +313,15 @@ def load(path: str | os.PathLike, use_c: bool = False) -> CompiledSkill:
 
 
 def read_manifest(path: str | os.PathLike) -> dict:
-    """The manifest of an artifact, without loading its functions."""
+    """The manifest of an artifact, without loading its functions.
+
+    Args:
+        path: the ``.sctc`` zip or directory.
+
+    Returns:
+        The manifest as a dict: phases, transitions, rows, parameters, hashes and the
+        versions of the tools that wrote it.
+    """
     return json.loads(_Reader(Path(path)).read("manifest.json"))
 
 

@@ -93,9 +93,21 @@ def check_file(
 ) -> CheckResult:
     """Compile a skill file to IR; never raises on bad input.
 
-    ``instance_classes`` maps roles to the classes of the world objects they will be bound
-    to, so that frames come from those objects (a thermos's tip, not a generic bottle's).
-    ``overrides``: file texts by resolved path that win over the disk (an editor's buffers)."""
+    Args:
+        path: the skill file (``.sct`` or the paper's YAML).
+        db: the object classes (default: the bundled ones and the search path's).
+        skill_name: which skill of the file (default: its only one).
+        run_lint: run the lint (the structural checks always run).
+        extra_roots: more folders to resolve ``import`` in.
+        instance_classes: roles -> the classes of the world objects they will be bound to,
+            so that frames come from those objects (a thermos's tip, not a generic bottle's).
+        geometry: run the geometric lint too (``sctc.verify.geometric``, about 0.5 s).
+        overrides: file texts by resolved path that win over the disk (an editor's buffers).
+
+    Returns:
+        A ``CheckResult``: the skill as ``sctc.ir.Skill`` (None if it has errors), its
+        diagnostics (code, message, span, hint) and the source texts they point into.
+    """
     db_diags: list[Diagnostic] = []
     if db is None:  # the classes on the search path; a broken class file is a diagnostic
         db, db_diags = load_db_checked()

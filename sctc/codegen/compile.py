@@ -95,12 +95,22 @@ def check_skill(skill: ir.Skill) -> None:
 def compile_skill(
     skill: ir.Skill, weights: PoseWeights | None = None, *, profiles: bool = True
 ) -> CompiledSkill:
-    """Lower every phase of ``skill`` (raises :class:`LoweringError` with the location).
+    """Lower every phase of ``skill`` to CasADi functions.
 
-    ``weights``: the projection metric (default :class:`PoseWeights()`).
-    ``profiles``: sample each auto motion's progress profile (its time-optimal trapezoid);
-    ``False`` leaves them empty (``Profile(duration, ())``), for analyses that bind the
-    skill but never step it (the geometric lint).
+    Args:
+        skill: the lowered skill (``check_file(...).skill``).
+        weights: the projection metric (default :class:`PoseWeights()`).
+        profiles: sample each auto motion's progress profile (its time-optimal trapezoid);
+            False leaves them empty (``Profile(duration, ())``), for analyses that bind the
+            skill but never step it (the geometric lint).
+
+    Returns:
+        The ``CompiledSkill``: per phase its functions (mapping, rows, guards), rows and
+        transitions, and the parameter layout shared by all phases.
+
+    Raises:
+        LoweringError: a phase cannot be lowered; the message names the phase, the
+            constraint and its source span.
     """
     weights = weights or PoseWeights()
     check_skill(skill)

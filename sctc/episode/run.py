@@ -42,14 +42,27 @@ def run_episode(
     viewer: bool = False,
     **options,
 ) -> EpisodeResult:
-    """Run ``task`` with ``user`` until success, abort, a safety trip or the timeout.
+    """Run a task with a user until success, abort, a safety trip or the timeout.
 
-    ``control``: ``"shared"`` (the task's skill) or ``"manual"`` (mode switching).
-    ``config`` (:class:`~sctc.episode.config.EpisodeConfig`) says how it runs; ``options``
-    are its fields, overriding it (``max_time_s=5.0``, ``pose_error=(0.02, 0.09)``).
-    ``viewer``: MuJoCo's viewer, the keyboard replacing ``user``.
-    With ``out_dir``, writes ``log.npz``, ``events.json`` and ``metrics.json`` (and the MP4
-    and the rerun recording the config asks for).
+    Args:
+        task: a bundled task's name or a ``TaskSpec`` (its skill, world, start, outcomes).
+        user: who drives it: a simulated user (``sctc.users.make_user``), a replay, a device.
+        control: ``"shared"`` (the task's skill) or ``"manual"`` (mode switching).
+        seed: the episode's seed (the user's noise, perception errors, placements).
+        out_dir: where to write ``log.npz``, ``events.json`` and ``metrics.json`` (and the
+            MP4 and the rerun recording the config asks for); None writes nothing.
+        config: how it runs (:class:`~sctc.episode.config.EpisodeConfig`).
+        viewer: MuJoCo's viewer, the keyboard replacing ``user``.
+        **options: ``EpisodeConfig`` fields overriding ``config`` (``max_time_s=5.0``,
+            ``pose_error=(0.02, 0.09)``).
+
+    Returns:
+        An ``EpisodeResult``: success, the metrics (times, effort, switches, trips, the
+        real-time factor), the log's path, the output folder, the reason it ended.
+
+    Raises:
+        EpisodeError: the task cannot run (its skill does not compile for its world, the
+            world does not load); the message says what to fix.
     """
     vuser = _ViewerUser() if viewer else None
     ep = Episode(task, vuser or user, control, seed, out_dir, config, **options)

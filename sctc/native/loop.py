@@ -29,11 +29,20 @@ def run_closed_loop(
     phase: str = "",
     native: bool = True,
 ) -> RunResult:
-    """Step ``sim`` for ``seconds`` with ``stack`` at every physics step (1 kHz).
+    """Step a scene with the controller stack at every physics step (1 kHz).
 
-    ``target`` is a fixed tcp pose (4x4) or a function of time [s] returning one.
-    With ``native`` the cycle runs compiled (``sctc.native``, same results) where it can be
-    built; the compiled cycle is kept on the stack for the next call.
+    Args:
+        sim: the simulation.
+        stack: the controller stack (reset on ``sim``'s state).
+        seconds: how long to run [s].
+        params: the controller parameters.
+        target: a fixed tcp pose (4x4 world) or a function of time [s] returning one.
+        phase: the phase name the safety monitor reports.
+        native: run the compiled cycle (``sctc.native``, the same results) where it can be
+            built; it is kept on the stack for the next call.
+
+    Returns:
+        A ``RunResult``: the steps taken, the simulated time [s] and the last output.
     """
     steps = int(round(seconds / sim.dt))
     if steps < 1:

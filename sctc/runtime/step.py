@@ -362,7 +362,19 @@ class BoundSkill:
 
     # ------------------------------------------------------------------ step
     def step(self, user_input, measured_state: MeasuredState | None = None) -> StepResult:
-        """One control cycle. Never raises; see :class:`StepResult`."""
+        """One control cycle: input, world update, phase, mapping, projection, step bound.
+
+        Args:
+            user_input: a ``UserInput`` (channels in [-1, 1], trigger), or the channels
+                (and the trigger last) as a sequence.
+            measured_state: what the robot measured this cycle (wrench, object poses,
+                grasps, the wheelchair); None keeps the last.
+
+        Returns:
+            The ``StepResult``: the target pose, the phase, this cycle's events, the
+            violation, the status. Never raises: a failure holds the last target and says
+            so in an event.
+        """
         if not self.begin(user_input, measured_state):
             return self._result("hold", 0, 1.0)
         return self.resume()
@@ -464,9 +476,21 @@ def bind(
     config: RuntimeConfig = _DEFAULT,
     native: bool = False,
 ) -> BoundSkill:
-    """Bind ``skill`` to ``world`` starting from the end-effector target ``ee_pose`` (4x4).
+    """Bind a compiled skill to a world, ready to step.
 
-    ``native``: evaluate the phases' functions compiled to C and solve the main QPs in C++,
-    as ``sctc.native.skill.NativeRuntime`` needs (``NativeUnavailable`` if they cannot be
-    built)."""
+    Args:
+        skill: the compiled skill.
+        world: the objects' poses by role (and the grasps, the wheelchair, what is held).
+        ee_pose: the end-effector target to start from (4x4 world pose [m]).
+        config: the cycle's period and step bounds, the projection's settings.
+        native: evaluate the phases' functions compiled to C and solve the main QPs in
+            C++, as ``sctc.native.skill.NativeRuntime`` needs.
+
+    Returns:
+        The ``BoundSkill``: call its ``step`` once per control cycle.
+
+    Raises:
+        BindError: a role has no pose in ``world``; the message lists the missing ones.
+        NativeUnavailable: ``native`` and the compiled functions cannot be built.
+    """
     return BoundSkill(skill, world, ee_pose, config, native)
