@@ -24,6 +24,7 @@ CHECKED = [
     "sctc/study",
     "sctc/tablet",
     "sctc/users",
+    "sctc/verify",
     "sctc/viz",
     "sctc/yamlskill",
 ]

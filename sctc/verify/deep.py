@@ -87,6 +87,8 @@ def _shared_gap(g: list[tuple[Atom, ...]], h: list[tuple[Atom, ...]]) -> float |
                     if a.expr is None or b.expr is None or a.expr != b.expr:
                         continue
                     ia, ib = a.interval, b.interval
+                    if ia is None or ib is None:
+                        continue
                     gap = max(ib.lo - ia.hi, ia.lo - ib.hi)
                     if best is None or gap < best:
                         best = gap

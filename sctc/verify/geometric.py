@@ -17,7 +17,9 @@ started from several poses, so a report is not an artefact of one local minimum.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -170,7 +172,7 @@ def _exp_so3(w: ca.SX) -> ca.SX:
     return ca.SX.eye(3) + ca.sin(th) / th * K + (1 - ca.cos(th)) / th**2 * ca.mtimes(K, K)
 
 
-_SQP = {
+_SQP: dict[str, Any] = {
     "qpsol": "qrqp",
     "print_header": False,
     "print_iteration": False,
@@ -194,7 +196,7 @@ class PhaseProblem:
 
         self.phase = phase
         self.d = ca.SX.sym("d", 6)
-        H0 = Pose3.from_matrix(ca.DM(sample.ee.ravel(order="F")))
+        H0 = Pose3.from_matrix(ca.SX(ca.DM(sample.ee.ravel(order="F"))))
         self._p0 = sample.ee[:3, 3].copy()
         self.H = Pose3(ca.mtimes(_exp_so3(self.d[3:6]), H0.R), H0.p + self.d[0:3])
         self._R = ca.Function("R", [self.d], [self.H.R])
@@ -218,7 +220,7 @@ class PhaseProblem:
         self.g, self.lo, self.hi = g, lo, hi
 
     def min_violation(
-        self, extra: list[tuple[ca.SX, float, float]] = (), starts: int = 4, keep: int = 1
+        self, extra: Sequence[tuple[ca.SX, float, float]] = (), starts: int = 4, keep: int = 1
     ) -> float:
         """Smallest total violation [m or rad] of the rows (and ``extra`` rows) over poses."""
         rows = list(zip(self.g, self.lo, self.hi)) + list(extra)
