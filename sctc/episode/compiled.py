@@ -10,12 +10,13 @@ from __future__ import annotations
 
 import math
 
+from sctc.episode.state import EpisodeState
 from sctc.native.skill import ALL_DONE, CONTROL, NOT_BEGUN, S_VIOLMAX, WARNING
 from sctc.runtime import MeasuredState, UserInput
 from sctc.sim.liquid import BLOCK_STEPS
 
 
-class CompiledCycles:
+class CompiledCycles(EpisodeState):
     """The compiled half of an episode's cycle (a mixin of ``Episode``, on its state)."""
 
     def _tick(self, k: int) -> bool:

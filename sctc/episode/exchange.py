@@ -14,12 +14,13 @@ import numpy as np
 from sctc.control.parking import Parking
 from sctc.episode.outcomes import seen_outcomes
 from sctc.episode.params import controller_params
+from sctc.episode.state import EpisodeState
 from sctc.ir import ControllerParams
 from sctc.runtime.mapping import phase_mapping
 from sctc.users.observation import Observation
 
 
-class Exchange:
+class Exchange(EpisodeState):
     """The episode's exchanges with the runtime and the user (a mixin of ``Episode``)."""
 
     def _grasps_now(self, fr: dict[str, np.ndarray]) -> dict[str, np.ndarray]:

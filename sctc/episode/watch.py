@@ -8,10 +8,11 @@ and the person in the chair (keep-out volumes, the speed bound near the face).
 from __future__ import annotations
 
 from sctc.control.stack import _HAND_IDX
+from sctc.episode.state import EpisodeState
 from sctc.sim import is_held
 
 
-class Watches:
+class Watches(EpisodeState):
     """The episode's watchers (a mixin of ``Episode``, on its state)."""
 
     def _watch(self, t: float, phase: str) -> bool:
