@@ -10,6 +10,7 @@ CHECKED = [
     "sctc/artifact.py",
     "sctc/bench",
     "sctc/cli",
+    "sctc/codegen",
     "sctc/control",
     "sctc/describe.py",
     "sctc/errors.py",

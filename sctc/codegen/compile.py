@@ -6,6 +6,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 
@@ -157,7 +158,7 @@ def compile_skill(
     )
 
 
-def _jsonable(x: object) -> object:
+def _jsonable(x: Any) -> Any:
     if isinstance(x, dict):
         return {k: _jsonable(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):

@@ -128,7 +128,7 @@ class Scope:
             f = self.P[self.layout.wrench : self.layout.wrench + 3]
             if e.direction is None:
                 return smooth_norm(f)
-            d = ca.DM(list(e.direction))
+            d: ca.SX | ca.DM = ca.DM(list(e.direction))
             if e.frame is not None:
                 d = ca.mtimes(self.frame(e.frame).R, d)
             return ca.dot(f, d)

@@ -9,6 +9,8 @@ frame attached to the end-effector (the bottle tip) moves with the previous mapp
 
 from __future__ import annotations
 
+from typing import cast
+
 import casadi as ca
 
 from sctc import ir
@@ -24,7 +26,9 @@ def map_term(scope: Scope, t: ir.MapTerm) -> ca.SX:
     if isinstance(t, ir.Const):
         return ca.SX(float(t.value))
     if isinstance(t, ir.Binary):
-        a, b = map_term(scope, t.left), map_term(scope, t.right)
+        # a mapping's binary terms are built of mapping terms (sctc.lower.mappings)
+        left, right = cast(ir.MapTerm, t.left), cast(ir.MapTerm, t.right)
+        a, b = map_term(scope, left), map_term(scope, right)
         ops = {"+": a + b, "-": a - b, "*": a * b}
         if t.op == "/":
             return a / b

@@ -143,7 +143,7 @@ def compile_phase(
     w2 = np.array([weights.position**2] * 3 + [weights.rotation**2] * 3)
     hessian = tuple(2.0 * w2) + tuple(2.0 * infos[i].weight for i in soft)
 
-    def qp_data(Hp: Pose3, Hs_p: ca.SX, dim: ca.SX) -> list[ca.SX]:
+    def qp_data(Hp: Pose3, Hs_p: ca.SX, dim: ca.SX | ca.DM) -> list[ca.SX]:
         gp = ca.substitute(g, Hs, Hs_p)
         Jp = ca.substitute(J, Hs, Hs_p)
         C = ca.densify(ca.horzcat(Jp, ca.DM(S))) if m else ca.SX(0, 6 + n_soft)
@@ -185,7 +185,8 @@ def compile_phase(
 
     qnames = ["q", "C", "l", "u", "viol_hard", "viol_all", "model_err"]
     gscope = Scope(H, P, layout)
-    fires, values = [], []
+    fires: list[ca.SX] = []
+    values: list[ca.SX] = []
     for t in phase.transitions:
         try:
             fires.append(gscope.guard(t.guard))

@@ -4,7 +4,7 @@ and automatic motions."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Union
+from typing import Any, Union
 
 from sctc.ir.exprs import Binary, Const, Expr, Input
 from sctc.ir.frames import FrameExpr, Span
@@ -59,7 +59,8 @@ class Manifold:
     softness: Softness = Softness()
     span: Span | None = None
 
-    def param(self, key: str, default: object = None) -> object:
+    def param(self, key: str, default: Any = None) -> Any:
+        """The parameter ``key`` (a number, a word or a vector, by kind), else ``default``."""
         for k, v in self.params:
             if k == key:
                 return v
