@@ -1,37 +1,15 @@
-"""The type checker over the packages held to it: mypy at its default strictness (stated in
-pyproject.toml's [tool.mypy]); the list only grows. The rest of sctc is not clean yet."""
+"""The type checker over all of sctc: mypy at the strictness stated in pyproject.toml's
+[tool.mypy] (its defaults, with every function body checked)."""
 
 import subprocess
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-CHECKED = [
-    "sctc/artifact.py",
-    "sctc/bench",
-    "sctc/cli",
-    "sctc/codegen",
-    "sctc/control",
-    "sctc/describe.py",
-    "sctc/errors.py",
-    "sctc/ir",
-    "sctc/located_yaml.py",
-    "sctc/lsp",
-    "sctc/native",
-    "sctc/parse",
-    "sctc/robot",
-    "sctc/sim",
-    "sctc/stats.py",
-    "sctc/study",
-    "sctc/tablet",
-    "sctc/users",
-    "sctc/verify",
-    "sctc/viz",
-    "sctc/yamlskill",
-]
+CHECKED = ["sctc"]
 
 
-def test_mypy_is_clean_on_the_checked_packages():
+def test_mypy_is_clean_on_sctc():
     r = subprocess.run(
         [sys.executable, "-m", "mypy", "--config-file", str(ROOT / "pyproject.toml"), *CHECKED],
         cwd=ROOT,

@@ -76,7 +76,7 @@ def natural_range(e: ir.Expr) -> Interval:
 class Atom:
     """A literal: ``expr`` in ``interval``, or a boolean word (trigger, grasped, auto)."""
 
-    expr: ir.Expr | None
+    expr: ir.Expr | tuple[str, str] | None  # ("time_in_phase", phase): see ``localize``
     interval: Interval | None
     word: tuple | None = None  # ("trigger", True), ("grasp", role, True), ("auto", True)
 
@@ -163,7 +163,7 @@ def localize(term: Term, phase: str) -> Term:
     out = []
     for a in term:
         if a.expr is not None and isinstance(a.expr, ir.TimeInPhase):
-            out.append(Atom(("time_in_phase", phase), a.interval))  # type: ignore[arg-type]
+            out.append(Atom(("time_in_phase", phase), a.interval))
         elif a.word is not None and a.word[0] == "auto":
             out.append(Atom(None, None, ("auto", phase, a.word[-1])))
         else:
@@ -181,6 +181,7 @@ def term_sat(atoms: list[Atom]) -> bool:
                 return False
             words[key] = val
             continue
+        assert a.expr is not None  # an atom without a word bounds an expression
         nat = (
             natural_range(a.expr)
             if not isinstance(a.expr, tuple)

@@ -105,8 +105,8 @@ def check_trap_cycles(skill: ir.Skill) -> list[Diagnostic]:
             for q, t in moves
         )
         first = min(
-            (t for _, t in moves if t.span is not None),
-            key=lambda t: (t.span.line, t.span.column),
+            (t.span for _, t in moves if t.span is not None),
+            key=lambda s: (s.line, s.column),
             default=None,
         )
         order = " and ".join(f"`{q.name}`" for q in members)
@@ -115,7 +115,7 @@ def check_trap_cycles(skill: ir.Skill) -> list[Diagnostic]:
                 "no-way-to-end",
                 f"once entered, {order} lead only to each other and never to a phase that "
                 f"ends the skill: {listed}",
-                first.span if first is not None else members[0].span,
+                first if first is not None else members[0].span,
                 "add a transition from one of them to a phase marked `success` or `abort`",
             )
         )
@@ -159,6 +159,7 @@ def check_fixed_values(skill: ir.Skill) -> list[Diagnostic]:
             key = _fixed_key(c)
             if key is None:
                 continue
+            assert isinstance(c.expr, ir.Dof)  # a fixed key is a DoF's
             if key in seen:
                 first = seen[key]
                 if abs(first.lo - c.lo) > 1e-12:

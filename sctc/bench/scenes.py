@@ -9,8 +9,8 @@ import time
 import mujoco
 import numpy as np
 
-from sctc.control.spatial import skew
 from sctc.control.stack import ControllerStack
+from sctc.geometry.spatial import skew
 from sctc.ir import ControllerParams, HandCommand
 from sctc.native.cycle import NativeCycle
 from sctc.native.loop import run_closed_loop

@@ -22,6 +22,8 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
+from sctc.geometry.buffers import bind
+
 _LOG = logging.getLogger("sctc.control.compiled")
 
 N_BASE, N_ARM, N_HAND = 3, 7, 15
@@ -303,12 +305,7 @@ class Buffered:
             if arr.shape != self.args[i].shape or not arr.flags["C_CONTIGUOUS"]:
                 raise ValueError(f"shared input {i} must be a C-contiguous {self.args[i].shape}")
             self.args[i] = arr
-        self._buf, self._eval = f.buffer()
-        # CasADi's stubs ask for a size; its binding takes the buffer's own (numpy arrays)
-        for i, a in enumerate(self.args):
-            self._buf.set_arg(i, memoryview(a))  # type: ignore[call-arg, arg-type]
-        for i, res in enumerate(self.res):
-            self._buf.set_res(i, memoryview(res))  # type: ignore[call-arg, arg-type]
+        self._buf, self._eval = bind(f, self.args, self.res)
 
     def __call__(self) -> list[np.ndarray]:
         self._eval()

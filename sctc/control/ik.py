@@ -9,7 +9,7 @@ import numpy as np
 import pinocchio as pin
 
 from sctc.control.dynamics import RobotModel
-from sctc.control.spatial import log3
+from sctc.geometry.spatial import log3
 
 
 class IKResult(NamedTuple):

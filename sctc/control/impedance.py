@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sctc.control.spatial import log3
+from sctc.geometry.spatial import log3
 from sctc.ir import ControllerParams
 
 

@@ -16,7 +16,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from sctc.control.spatial import exp3, log3
+from sctc.geometry.spatial import exp3, log3
 
 
 @dataclass(frozen=True)

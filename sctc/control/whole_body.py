@@ -16,7 +16,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from sctc.control.spatial import wrap_angle, yaw_of
+from sctc.geometry.spatial import wrap_angle, yaw_of
 from sctc.ir import WholeBodyBounds
 
 

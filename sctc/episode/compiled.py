@@ -56,6 +56,7 @@ class CompiledCycles(EpisodeState):
 
     # ------------------------------------------------------------------ manual, compiled
     def _manual_ok(self) -> bool:
+        # ``_manual_native``: manual control, with its compiled cycle
         return (
             self._manual_native
             and not self.finished
@@ -63,7 +64,9 @@ class CompiledCycles(EpisodeState):
             and self.renderer is None
             and self.rerun is None
             and self.params is not None
+            and self.manual_ctl is not None
             and self.params is self.manual_ctl.params()
+            and self._nc is not None
             and self._nc.ready(self.params)
         )
 
@@ -80,9 +83,11 @@ class CompiledCycles(EpisodeState):
 
     def _manual_cycles(self, n: int) -> None:
         nc, mc, liquid = self._nc, self.manual_ctl, self.sim.liquid
+        assert nc is not None and mc is not None
         e = math.sqrt(sum(c * c for c in self.channels)) * self.dt
         phase = self.phase
         while n > 0 and not self.finished:
+            assert self.params is not None  # _manual_ok() holds at each cycle
             m = self._liquid_span(n, nc)
             x1 = min(1.0, max(-1.0, float(mc.law.args[3][0])))
             flips = (x1 > 0.5 and not mc.closed) or (x1 < -0.5 and mc.closed)
@@ -106,6 +111,7 @@ class CompiledCycles(EpisodeState):
                     pt += self.dt
                 self.phase_time[phase] = pt
                 if sampled:
+                    assert liquid is not None
                     liquid.after_steps(done)
                 elif liquid is not None:
                     for _ in range(done):
@@ -147,6 +153,7 @@ class CompiledCycles(EpisodeState):
     def _manual_sync(self) -> None:
         """The compiled manual cycles' state as the Python cycle would have left it."""
         nc, mc, b = self._nc, self.manual_ctl, self._base.state
+        assert nc is not None and mc is not None
         base = mc.law.res[1]
         mc.base = (float(base[0]), float(base[1]))
         self.drive = mc.base if b[3] != 0.0 else None
@@ -160,6 +167,7 @@ class CompiledCycles(EpisodeState):
         """Cycles ``k .. k+n-1`` (none of them a tick) in C++; a cycle handed back to Python
         is finished here, and the chunk goes on while the compiled cycle can run."""
         nrt, liquid = self._nrt, self.sim.liquid
+        assert nrt is not None and nrt.nc is not None
         e = math.sqrt(sum(c * c for c in self.channels)) * self.dt
         while n > 0 and not self.finished:
             params = self.params
@@ -211,6 +219,7 @@ class CompiledCycles(EpisodeState):
         if not done:
             return
         sim, nrt = self.sim, self._nrt
+        assert nrt is not None
         self.max_viol = max(self.max_viol, float(nrt.S[S_VIOLMAX]))
         pt = self.phase_time.get(self.phase, 0.0)
         for _ in range(done):
@@ -218,6 +227,7 @@ class CompiledCycles(EpisodeState):
             pt += self.dt
         self.phase_time[self.phase] = pt
         if sampled:
+            assert sim.liquid is not None
             sim.liquid.after_steps(done)
             sim.check_warnings()
         elif sim.liquid is not None:
@@ -232,7 +242,9 @@ class CompiledCycles(EpisodeState):
         if not self._stale:
             return
         self._stale = False
+        assert self._nrt is not None and self.rt is not None
         nc = self._nrt.nc
+        assert nc is not None
         self.out = nc.output()
         self.wrench = self.out.wrench
         self.H_tar = self.rt.target_pose
@@ -241,12 +253,14 @@ class CompiledCycles(EpisodeState):
     def _finish_cycle(self, code: int) -> None:
         """Cycle ``k``, handed back by the compiled cycle at ``code``, finished in Python."""
         rt, t, sim = self.rt, self.time, self.sim
+        assert rt is not None and self._nrt is not None
         state = sim.state()
         self._H_chair_prev = state.H_chair
         if code == CONTROL:  # the target is accepted; the safety monitor decides
             self.max_viol = max(self.max_viol, float(self._nrt.S[S_VIOLMAX]))
             self.H_tar = rt.target_pose
             params = self.params
+            assert params is not None and self._nrt.nc is not None
             out = self._nrt.nc.decide(params, self.phase)
         else:
             if code == NOT_BEGUN:
@@ -261,6 +275,7 @@ class CompiledCycles(EpisodeState):
 
     def _native_first(self, state, ch, trigger, cmd) -> None:
         """The rest of a begun cycle ``k`` in C++, or handed back and finished in Python."""
+        assert self._nrt is not None
         res = self._nrt.run(1, True, self.params)
         if res.done == 1:
             self._native_done(1, 0.0)  # its effort is booked already

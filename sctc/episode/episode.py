@@ -14,13 +14,14 @@ import logging
 import math
 import time as _time
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 
 from sctc.control.parking import Parking
 from sctc.episode.compiled import CompiledCycles
 from sctc.episode.config import EpisodeConfig, episode_config
-from sctc.episode.exchange import Exchange
+from sctc.episode.exchange import Exchange, _checked
 from sctc.episode.grasp_sense import GraspSense
 from sctc.episode.manual import MODES, ManualControl, from_skill
 from sctc.episode.override import DRIVE_ACCEL, BaseOverride
@@ -49,20 +50,6 @@ from sctc.users.observation import Command, User
 
 _LOG = logging.getLogger("sctc.episode")
 CONTROLS = ("shared", "manual")
-
-
-def _checked(cmd: Command) -> tuple[tuple[float, ...], bool, str]:
-    """A user's command as the episode uses it: channels clipped to [-1, 1] and a 0/1
-    trigger, or, if any channel or the trigger is not a finite number (NaN, inf, garbage),
-    zero channels and no press, with the reason."""
-    try:
-        vals = [float(c) for c in cmd.channels]
-        trig = float(cmd.trigger)
-    except (TypeError, ValueError):
-        return (0.0,) * len(tuple(cmd.channels or ())), False, f"unreadable command {cmd!r}"
-    if not all(math.isfinite(v) for v in vals) or trig not in (0.0, 1.0):
-        return (0.0,) * len(vals), False, f"non-finite input: channels {vals}, trigger {trig}"
-    return tuple(min(1.0, max(-1.0, v)) for v in vals), trig == 1.0, ""
 
 
 class Episode(CompiledCycles, Exchange, Watches):
@@ -164,8 +151,8 @@ class Episode(CompiledCycles, Exchange, Watches):
             self._drives = tuple(p.drive_timeout for p in skill.phases)
         else:
             self._drives = ()
-            cfg = manual or from_skill(skill, task.safety_force)
-            self.manual_ctl = ManualControl(H_start, cfg, closed=bool(self.held))
+            mcfg = manual or from_skill(skill, task.safety_force)
+            self.manual_ctl = ManualControl(H_start, mcfg, closed=bool(self.held))
             self.phase_names = tuple(f"manual:{m}" for m in MODES)
         self.rec = Recorder(self.phase_names)
         self.n_channels = len(skill.channels) if control == "shared" else 3
@@ -198,15 +185,21 @@ class Episode(CompiledCycles, Exchange, Watches):
         self.out = None
         self.liquid: dict[str, float] | None = None
         self.objects_seen: dict[str, np.ndarray] = self.percept.objects(self.frames)
-        self.phase = self.phase_names[0] if control != "shared" else self.rt.phase
-        self.phase_index = 0 if control != "shared" else self.rt.phase_index
+        if control == "shared":
+            assert self.rt is not None
+            self.phase = self.rt.phase
+            self.phase_index = self.rt.phase_index
+        else:
+            self.phase = self.phase_names[0]
+            self.phase_index = 0
         self.params: ControllerParams | None = None
         self.renderer = None
         if video and (self.out_dir is not None or not isinstance(video, bool)):
             from sctc.episode.video import VideoWriter
 
             at = None if isinstance(video, bool) else Path(video)
-            self.renderer = VideoWriter(sim, self.out_dir or at.parent, path=at)
+            # no output folder: ``video`` is a path, and the video goes there
+            self.renderer = VideoWriter(sim, self.out_dir or cast(Path, at).parent, path=at)
         self.rerun = None  # the rerun recording (sctc.episode.rerun_log)
         if rerun is not None:
             from sctc.episode.rerun_log import RerunRecorder
@@ -298,12 +291,14 @@ class Episode(CompiledCycles, Exchange, Watches):
             self.frames = sim.frames()
             self._held_seen = {r: is_held(sim.model, sim.data, self.inst_of[r]) for r in self.roles}
             if crit is not None and task.liquid:
-                self.liquid = crit.measure(sim)  # type: ignore[attr-defined]
+                self.liquid = crit.measure(sim)
         state = sim.state()
         if k % self._user_every == 0:
             if self.control == "shared":
+                assert self.rt is not None
                 self.phase = self.rt.phase
             else:
+                assert self.manual_ctl is not None
                 self.phase = f"manual:{self.manual_ctl.mode}"
             self.cmd = self.user.act(self.observation(state))
             if getattr(self.user, "gave_up", False):
@@ -317,7 +312,9 @@ class Episode(CompiledCycles, Exchange, Watches):
                 self._rejected = bad
         cmd = self.cmd
         ch, trigger = self._ch, self._trigger
-        if self._parking is not None or (self._drives and self._drives[self.rt.phase_index]):
+        if self._parking is not None or (  # ``_drives`` is empty without ``rt`` (manual)
+            self._drives and self.rt is not None and self._drives[self.rt.phase_index]
+        ):
             self._park(state, t)
         if (self.drive is not None and self.control == "shared") or self.hold:
             ch, trigger = (0.0,) * len(ch), False
@@ -330,6 +327,7 @@ class Episode(CompiledCycles, Exchange, Watches):
         self._H_chair_prev = state.H_chair
         if self.control == "shared":
             rt = self.rt
+            assert rt is not None
             if not self.hold:
                 if k % self._perc_every == 0:
                     self.objects_seen = self.percept.objects(self.frames, skip=self.held)
@@ -359,6 +357,7 @@ class Episode(CompiledCycles, Exchange, Watches):
                 )
         else:
             mc = self.manual_ctl
+            assert mc is not None
             mode0 = mc.switches
             # the arm's target rides with the chair, then the mode moves it
             self.H_tar = mc.step(

@@ -1,6 +1,7 @@
 """What an episode exchanges with the skill's runtime and with its user: the runtime's
 results turned into controller parameters and events, the chair parked where a phase says
-``auto drive``, and the observation the user acts on.
+``auto drive``, the observation the user acts on, and the user's command as the episode
+takes it.
 
 :class:`Exchange` holds that part of :class:`~sctc.episode.episode.Episode`.
 """
@@ -8,6 +9,7 @@ results turned into controller parameters and events, the chair parked where a p
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 
@@ -17,7 +19,21 @@ from sctc.episode.params import controller_params
 from sctc.episode.state import EpisodeState
 from sctc.ir import ControllerParams
 from sctc.runtime.mapping import phase_mapping
-from sctc.users.observation import Observation
+from sctc.users.observation import Command, Observation
+
+
+def _checked(cmd: Command) -> tuple[tuple[float, ...], bool, str]:
+    """A user's command as the episode uses it: channels clipped to [-1, 1] and a 0/1
+    trigger, or, if any channel or the trigger is not a finite number (NaN, inf, garbage),
+    zero channels and no press, with the reason."""
+    try:
+        vals = [float(c) for c in cmd.channels]
+        trig = float(cmd.trigger)
+    except (TypeError, ValueError):
+        return (0.0,) * len(tuple(cmd.channels or ())), False, f"unreadable command {cmd!r}"
+    if not all(math.isfinite(v) for v in vals) or trig not in (0.0, 1.0):
+        return (0.0,) * len(vals), False, f"non-finite input: channels {vals}, trigger {trig}"
+    return tuple(min(1.0, max(-1.0, v)) for v in vals), trig == 1.0, ""
 
 
 class Exchange(EpisodeState):
@@ -28,8 +44,10 @@ class Exchange(EpisodeState):
 
     def observation(self, state) -> Observation:
         if self.control == "shared":
+            assert self.rt is not None
             mapping, H_obs = phase_mapping(self.rt), self.rt.target_pose
         else:
+            assert self.manual_ctl is not None
             mapping = self.manual_ctl.mapping(state.H_chair)
             H_obs = self.manual_ctl.H.copy()
         exits = self.rt.skill.phases[self.rt.phase_index].exits if self.rt is not None else ()
@@ -64,11 +82,13 @@ class Exchange(EpisodeState):
         """The current phase's ``auto drive``: this cycle's chair command towards its goal,
         which the runtime learns it has reached (``auto done``)."""
         rt = self.rt
+        assert rt is not None  # the chair parks in shared control only
         timeout = self._drives[rt.phase_index] if self._drives else None
         if timeout is None:  # the phase that drove the chair has ended
             self._parking, self.drive = None, None
             return
         goal = rt.drive_goal()
+        assert goal is not None  # a phase with a drive timeout drives the chair
         if self._parking is None:
             self._parking = Parking()
             gx, gy = goal[0, 3], goal[1, 3]
@@ -89,6 +109,7 @@ class Exchange(EpisodeState):
         parameters (the hand kept where the phase has no ``hand`` line), the target, a
         terminal. None if the episode ended (an abort)."""
         rt, rec = self.rt, self.rec
+        assert rt is not None
         for e in r.events:
             if e.kind != "step_limited":
                 rec.event(t, e.kind, e.phase, e.detail)

@@ -12,6 +12,8 @@ commanded to grasp (the phase's ``hand ... grasp ROLE``, or the object of an in-
 
 from __future__ import annotations
 
+from typing import cast
+
 import numpy as np
 
 from sctc.robot import FINGERS, HAND_ACTUATED
@@ -69,7 +71,8 @@ class GraspSense:
             self.holding = False
         elif self._since is None:
             self._since = t
-        self.holding = now and (t - self._since >= self.settle_s or self.holding)
+        # ``_since`` is set whenever ``now``
+        self.holding = now and (t - cast(float, self._since) >= self.settle_s or self.holding)
 
     def grasped(self, roles) -> dict[str, bool]:
         return {r: bool(self.holding and r == self.role) for r in roles}

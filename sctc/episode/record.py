@@ -5,8 +5,11 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+
+from sctc.geometry.spatial import rpy
 
 LOG_COLUMNS: tuple[str, ...] = (
     "t",
@@ -24,15 +27,6 @@ LOG_COLUMNS: tuple[str, ...] = (
     "liquid_in_target",
     "switch_mode",
 )
-
-
-def rpy(R: np.ndarray) -> tuple[float, float, float]:
-    """Roll, pitch, yaw [rad] with R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    return (
-        math.atan2(R[2, 1], R[2, 2]),
-        -math.asin(max(-1.0, min(1.0, R[2, 0]))),
-        math.atan2(R[1, 0], R[0, 0]),
-    )
 
 
 class Recorder:
@@ -63,7 +57,7 @@ class Recorder:
         r["user"].append(user)
         for key, H in (("target", H_tar), ("ipol", H_cmd), ("meas", H_tcp)):
             r[f"{key}_pos"].append(H[:3, 3].copy())
-            r[f"{key}_rpy"].append(rpy(H[:3, :3]))
+            r[f"{key}_rpy"].append(tuple(rpy(H[:3, :3]).tolist()))
         r["base"].append((H_chair[0, 3], H_chair[1, 3], math.atan2(H_chair[1, 0], H_chair[0, 0])))
         r["wrench"].append(np.asarray(wrench, dtype=float).copy())
         r["mode"].append(mode)
@@ -79,7 +73,9 @@ class Recorder:
         out = {}
         for k, v in self.rows.items():
             dtype = int if k in ("phase_index", "mode", "switch_mode") else float
-            shape = {"user": (0, 4), "wrench": (0, 6), "base": (0, 3)}.get(k, (0, 3))
+            shape: tuple[int, ...] = {"user": (0, 4), "wrench": (0, 6), "base": (0, 3)}.get(
+                k, (0, 3)
+            )
             if k in ("t", "phase_index", "mode", "liquid_in_target", "switch_mode"):
                 shape = (0,)
             out[k] = np.asarray(v, dtype=dtype) if v else np.zeros(shape, dtype=dtype)
@@ -89,7 +85,9 @@ class Recorder:
     def write(self, out_dir: Path, metrics: dict) -> Path:
         out_dir.mkdir(parents=True, exist_ok=True)
         log = out_dir / "log.npz"
-        np.savez_compressed(log, **self.arrays())
+        # by name, each a keyword of its own (savez's stubs would match them to allow_pickle)
+        arrays: dict[str, Any] = self.arrays()
+        np.savez_compressed(log, **arrays)
         (out_dir / "events.json").write_text(json.dumps(self.events, indent=1) + "\n")
         (out_dir / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
         return log

@@ -52,7 +52,7 @@ def finish_episode(ep: Episode) -> EpisodeResult:
             dict.fromkeys(e["phase"] for e in rec.events if e["kind"] == "phase_entered")
         )
     if task.liquid:
-        lq = crit.measure(sim)  # type: ignore[attr-defined]
+        lq = crit.measure(sim)
         metrics["liquid_in_target_fraction"] = round(lq["in_target"], 4)
         metrics["liquid_spilled_fraction"] = round(lq["spilled"], 4)
         metrics["liquid_in_source_fraction"] = round(lq["in_source"], 4)

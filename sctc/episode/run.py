@@ -4,12 +4,16 @@ MuJoCo's interactive viewer and the keyboard as an option."""
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from sctc.episode.config import EpisodeConfig
 from sctc.episode.episode import CONTROLS, Episode
 from sctc.episode.prepare import EpisodeError, EpisodeResult, load_skill, resolve_task
 from sctc.episode.tasks import TaskSpec
 from sctc.users.observation import Command, Observation, User
+
+if TYPE_CHECKING:
+    from sctc.episode.viewer import KeyboardViewer
 
 __all__ = ["CONTROLS", "EpisodeError", "EpisodeResult", "load_skill", "resolve_task", "run_episode"]
 
@@ -19,7 +23,7 @@ class _ViewerUser:
     simulation once it exists)."""
 
     def __init__(self) -> None:
-        self.view = None
+        self.view: KeyboardViewer | None = None
         self.n_channels = 3
 
     def reset(self, seed: int, task: str, control: str) -> None:

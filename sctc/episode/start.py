@@ -42,7 +42,10 @@ def start_at_home(
 
 
 def start_before(
-    scene: str, placements: Mapping[str, np.ndarray], instance: str, back: float = 0.15
+    scene: str | SceneSource,
+    placements: Mapping[str, np.ndarray],
+    instance: str,
+    back: float = 0.15,
 ) -> tuple[Simulation, ControllerStack]:
     """EDAN with the tcp ``back`` [m] behind ``<instance>.grasp`` along its approach axis,
     oriented for the grasp (the user has already turned the hand towards the object)."""
@@ -57,7 +60,9 @@ def start_before(
     return sim, stack
 
 
-def _grasp_frame(scene: str, placements: Mapping[str, np.ndarray], instance: str) -> np.ndarray:
+def _grasp_frame(
+    scene: str | SceneSource, placements: Mapping[str, np.ndarray], instance: str
+) -> np.ndarray:
     frames = Simulation(load_scene(scene, dict(placements))).frames()
     key = f"{instance}.grasp"
     if key not in frames:
@@ -121,7 +126,7 @@ def _ik(
 
 
 def start_in_hand(
-    scene: str,
+    scene: str | SceneSource,
     placements: Mapping[str, np.ndarray],
     instance: str,
     hand: HandCommand = POWER_GRASP,

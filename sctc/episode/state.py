@@ -1,5 +1,6 @@
 """An episode's fields, declared once for the parts that share them (``CompiledCycles``,
-``Exchange``, ``Watches``); :class:`~sctc.episode.episode.Episode` sets them."""
+``Exchange``, ``Watches``); :class:`~sctc.episode.episode.Episode` sets them. The methods
+one part calls on another are declared too, for the type checker only."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
+    from sctc.codegen.compile import CompiledSkill
     from sctc.control.parking import Parking
     from sctc.control.stack import ControllerStack, StackOutput
     from sctc.episode.config import EpisodeConfig
@@ -37,6 +39,7 @@ class EpisodeState:
     control: str  # "shared" or "manual"
     seed: int
     out_dir: Path | None
+    skill: CompiledSkill
     sim: Simulation
     stack: ControllerStack
     crit: Any  # the task's success criterion (sctc.episode.outcomes), bound to ``sim``
@@ -109,3 +112,18 @@ class EpisodeState:
     _H_chair_last: np.ndarray
     _stale: bool
     _synced: bool
+
+    if TYPE_CHECKING:  # defined by Episode (time, stop, step, _control, _after) and Exchange
+
+        @property
+        def time(self) -> float: ...
+
+        def stop(self, reason: str) -> None: ...
+
+        def step(self) -> bool: ...
+
+        def _control(self, params, state, ch, trigger, cmd, out=None) -> None: ...
+
+        def _after(self, state, ch, trigger, cmd, out) -> None: ...
+
+        def _runtime_result(self, r, t: float) -> ControllerParams | None: ...

@@ -138,7 +138,7 @@ def _outcome(ctx: _Ctx, item: LV) -> Outcome | None:
         ctx.err("task-format", "an outcome is one of: " + ", ".join(OUTCOME_KINDS), item.span)
         return None
     ((kind, kspan),) = item.keys
-    body: LV = item.value[kind]  # type: ignore[index]
+    body: LV = item.value[kind]
     if kind not in OUTCOME_KINDS:
         ctx.err(
             "unknown-outcome",
@@ -222,7 +222,7 @@ def _vary(ctx: _Ctx, v: LV | None) -> tuple[VaryGroup, ...]:
         return ()
     names = {i.name for i in ctx.world.instances}
     out = []
-    for g in v.value:  # type: ignore[union-attr]
+    for g in v.value:
         if not g.is_map or g.get("objects") is None or not g.get("objects").is_list:
             ctx.err("task-format", "a vary group names its `objects` (a list)", g.span)
             continue
@@ -235,7 +235,7 @@ def _vary(ctx: _Ctx, v: LV | None) -> tuple[VaryGroup, ...]:
                     did_you_mean(k, ("objects", "depth", "lateral", "yaw")),
                 )
         insts = []
-        for o in g.get("objects").value:  # type: ignore[union-attr]
+        for o in g.get("objects").value:
             if str(o.value) not in names:
                 ctx.err(
                     "task-role",
@@ -301,7 +301,7 @@ def parse_task(
     if bv is not None and bv.is_map:
         names = {i.name for i in world.instances}
         for role, rs in bv.keys:
-            inst = str(bv.value[role].value)  # type: ignore[index]
+            inst = str(bv.value[role].value)
             if inst not in names:
                 diags.append(
                     error(
@@ -324,22 +324,25 @@ def parse_task(
         diags += list(b.diagnostics)
         bind = dict(b.roles)
     ctx = _Ctx(path, world, world.db or db, bind, diags)
+    in_hand: tuple[str, ...]
     start, in_hand, back, start_role = "home", (), 0.15, None
     st = root.get("start")
     if st is not None and st.value not in (None, "home"):
         if not st.is_map or len(st.keys) == 0:
             ctx.err("task-format", "start is home, {in_hand: ROLE} or {before: ROLE}", st.span)
         elif st.get("in_hand") is not None:
-            role = st.get("in_hand")
-            if ctx.instance(str(role.value), role.span):
-                start, in_hand = "in_hand", (str(role.value),)
+            rv = st.get("in_hand")
+            assert rv is not None
+            if ctx.instance(str(rv.value), rv.span):
+                start, in_hand = "in_hand", (str(rv.value),)
         elif st.get("before") is not None:
-            role = st.get("before")
-            if ctx.instance(str(role.value), role.span):
-                start, in_hand, start_role = "before", (), str(role.value)
-            b = st.get("back")
-            if b is not None:
-                back = ctx.quantity(b, U.LENGTH, "start.back") or back
+            rv = st.get("before")
+            assert rv is not None
+            if ctx.instance(str(rv.value), rv.span):
+                start, in_hand, start_role = "before", (), str(rv.value)
+            bk = st.get("back")
+            if bk is not None:
+                back = ctx.quantity(bk, U.LENGTH, "start.back") or back
         else:
             ctx.err("task-format", "start is home, {in_hand: ROLE} or {before: ROLE}", st.span)
     tracked: tuple[tuple[str, str], ...] = ()
@@ -347,7 +350,7 @@ def parse_task(
     if tv is not None and tv.is_map:
         for role, rs in tv.keys:
             ctx.instance(role, rs)
-            tracked += ((role, str(tv.value[role].value)),)  # type: ignore[index]
+            tracked += ((role, str(tv.value[role].value)),)
     tm = root.get("timeout")
     timeout = ctx.quantity(tm, U.TIME, "timeout") if tm is not None else 120.0
     sf = root.get("safety_force")
@@ -363,7 +366,7 @@ def parse_task(
             "for example `- skill: success`",
         )
     else:
-        for item in ov.value:  # type: ignore[union-attr]
+        for item in ov.value:
             o = _outcome(ctx, item)
             if o is not None:
                 items.append(o)

@@ -77,6 +77,7 @@ class Watches(EpisodeState):
             self.stop("safety")
             return True
         user = self.sim.scene.user
+        assert user is not None  # the keep-out volumes are the seated user's
         near = ko.head_distance(data, data.site_xpos[self.sim.index.tcp_site]) < user.face_zone
         if near != self._near_face:
             self._near_face = near

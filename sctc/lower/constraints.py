@@ -11,13 +11,14 @@ from sctc.diagnostics import did_you_mean, error
 from sctc.ir import units as U
 from sctc.lower.exprs import span_of
 from sctc.lower.scope import ResolveError, moves_with_ee
+from sctc.lower.state import LoweringState
 from sctc.parse import ast as A
 
 MANIFOLDS = ("cone", "cylinder", "plane", "sphere", "box")
 TAU = 2 * math.pi
 
 
-class ConstraintLowering:
+class ConstraintLowering(LoweringState):
     """Mixin of ``SkillLowerer``: ``constrain`` statements."""
 
     def _softness(self, spec: A.SoftSpec | None) -> ir.Softness:
@@ -165,7 +166,7 @@ class ConstraintLowering:
         kw = {a.key: a.value for a in call.args if a.key is not None}
         pos = [a.value for a in call.args if a.key is None and a.pair is None]
         kind = call.name
-        params: list[tuple[str, object]] = []
+        params: list[tuple[str, float | str | tuple[float, ...]]] = []
 
         def need(key: str, idx: int | None = None):
             if key in kw:
@@ -264,15 +265,15 @@ class ConstraintLowering:
             params += [("radius", r), ("side", s.relation)]
         else:
             ref = self.scope.frame_only(need("frame", 0))
-            lo = self._vector(need("lo", 1), U.LENGTH, "the box's lower corner")
-            hi = self._vector(need("hi", 2), U.LENGTH, "the box's upper corner")
-            if len(lo) != 3 or len(hi) != 3:
+            corner_lo = self._vector(need("lo", 1), U.LENGTH, "the box's lower corner")
+            corner_hi = self._vector(need("hi", 2), U.LENGTH, "the box's upper corner")
+            if len(corner_lo) != 3 or len(corner_hi) != 3:
                 raise ResolveError(error("bad-vector", "box corners have three numbers", call.span))
-            if any(a > b for a, b in zip(lo, hi)):
+            if any(a > b for a, b in zip(corner_lo, corner_hi)):
                 raise ResolveError(
                     error("empty-range", "the box is empty: lo exceeds hi", call.span)
                 )
-            params += [("lo", tuple(lo)), ("hi", tuple(hi))]
+            params += [("lo", tuple(corner_lo)), ("hi", tuple(corner_hi))]
         if (
             kind in ("cone", "cylinder", "box")
             and s.relation != "inside"
@@ -286,7 +287,7 @@ class ConstraintLowering:
                     s.span,
                 )
             )
-        return ir.Manifold(name, kind, subject, ref, tuple(params), softness, s.span)  # type: ignore[arg-type]
+        return ir.Manifold(name, kind, subject, ref, tuple(params), softness, s.span)
 
 
 def _is_frame(x) -> bool:

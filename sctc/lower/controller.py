@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import dataclasses
+from typing import cast
 
 from sctc import ir
 from sctc.diagnostics import did_you_mean, error
 from sctc.ir import units as U
 from sctc.lower.expand import Flat
 from sctc.lower.scope import ResolveError
+from sctc.lower.state import LoweringState, Vec3
 from sctc.parse import ast as A
 
 HAND_CONFIGURATIONS = ("open", "ready", "power", "pinch", "hook", "hold", "relax", "keep")
@@ -17,7 +19,7 @@ HAND_CONFIGURATIONS = ("open", "ready", "power", "pinch", "hook", "hold", "relax
 KEEP_HAND = ir.HandCommand("keep")
 
 
-class ControllerLowering:
+class ControllerLowering(LoweringState):
     """Mixin of ``SkillLowerer``: per-phase (and skill-level default) controller settings."""
 
     def _controller(
@@ -87,7 +89,9 @@ class ControllerLowering:
                                 error("bad-stiffness", "stiffness is not negative", s.span)
                             )
                     c = dataclasses.replace(
-                        c, translational_stiffness=tuple(tr), rotational_stiffness=tuple(rot)
+                        c,
+                        translational_stiffness=cast(Vec3, tuple(tr)),
+                        rotational_stiffness=cast(Vec3, tuple(rot)),
                     )
                 elif isinstance(s, A.DampingStmt):
                     v = self.el.constant(s.ratio, U.NONE, "the damping ratio")
@@ -123,13 +127,17 @@ class ControllerLowering:
                     if any(a >= b for a, b in zip(lo, hi)):
                         raise ResolveError(error("empty-range", "the box is empty", s.span))
                     c = dataclasses.replace(
-                        c, whole_body=ir.WholeBodyBounds(tuple(lo), tuple(hi), s.hold_heading, True)
+                        c,
+                        whole_body=ir.WholeBodyBounds(
+                            cast(Vec3, tuple(lo)), cast(Vec3, tuple(hi)), s.hold_heading, True
+                        ),
                     )
                 elif isinstance(s, A.HandStmt):
                     stiff = hand.stiffness
                     if s.stiffness is not None:
                         stiff = self.el.constant(s.stiffness, U.ROT_STIFFNESS, "the hand stiffness")
                     if s.joint is not None:
+                        assert s.value is not None  # a `hand joint` line has its value
                         joints[s.joint] = self.el.constant(s.value, U.ANGLE, "a joint angle")
                         if s.stiffness is not None:
                             jstiff[s.joint] = stiff

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import cast
 
 from sctc import ir
 from sctc.diagnostics import Diagnostic, error, warning
@@ -200,12 +201,12 @@ class ExprLowerer:
                 raise ResolveError(
                     error("bad-call", "distance(a, b[, dofs]) takes two frames", c.span)
                 )
-            a = self.scope.frame_only(pos[0].value)
-            b = self.scope.frame_only(pos[1].value)
+            a = self.scope.frame_only(cast(A.Ref, pos[0].value))
+            b = self.scope.frame_only(cast(A.Ref, pos[1].value))
             dofs = ir.POSITION_DOFS
             if len(pos) > 2:
-                d = pos[2].value
-                if not (isinstance(d, A.Ref) and len(d.parts) == 1):
+                names = pos[2].value
+                if not (isinstance(names, A.Ref) and len(names.parts) == 1):
                     raise ResolveError(
                         error(
                             "bad-dofs",
@@ -214,7 +215,7 @@ class ExprLowerer:
                             "for example `xy` or `position`",
                         )
                     )
-                dofs = parse_dofs(d.parts[0], d.span)
+                dofs = parse_dofs(names.parts[0], names.span)
             weights = (1.0,) * len(dofs)
             if "weights" in kw:
                 w = kw["weights"]
@@ -223,7 +224,7 @@ class ExprLowerer:
                         error("bad-call", f"weights needs {len(dofs)} numbers", span_of(w))
                     )
                 weights = tuple(self.constant(x, None, "a weight") for x in w.items)
-            frame = self.scope.frame_only(kw["in"]) if "in" in kw else None
+            frame = self.scope.frame_only(cast(A.Ref, kw["in"])) if "in" in kw else None
             dim = (
                 U.LENGTH
                 if all(d in ir.POSITION_DOFS for d in dofs)
@@ -242,8 +243,8 @@ class ExprLowerer:
                         "for example `angle(grasped.tip.z, world.z)`",
                     )
                 )
-            fa, xa = self.scope.frame_axis(pos[0].value)
-            fb, xb = self.scope.frame_axis(pos[1].value)
+            fa, xa = self.scope.frame_axis(cast(A.Ref, pos[0].value))
+            fb, xb = self.scope.frame_axis(cast(A.Ref, pos[1].value))
             if n == "angle":
                 return ir.AxisAngle(fa, xa, fb, xb), U.ANGLE
             return ir.Dot(fa, xa, fb, xb), U.NONE
@@ -263,7 +264,8 @@ class ExprLowerer:
             x1 = self.constant(x1e, darg, "a ramp breakpoint")
             y0v, dy = self.lower(y0e)
             y1v, dy1 = self.lower(y1e)
-            if self.const(y0v) is None or self.const(y1v) is None:
+            y0, y1 = self.const(y0v), self.const(y1v)
+            if y0 is None or y1 is None:
                 raise ResolveError(error("not-constant", "ramp values must be constants", c.span))
             if dy and dy1 and dy != dy1:
                 raise ResolveError(
@@ -271,7 +273,7 @@ class ExprLowerer:
                 )
             if x0 == x1:
                 raise ResolveError(error("empty-range", "the ramp's breakpoints are equal", c.span))
-            return ir.Ramp(arg, x0, self.const(y0v), x1, self.const(y1v)), dy or dy1
+            return ir.Ramp(arg, x0, y0, x1, y1), dy or dy1
         if n == "poly":
             if len(pos) < 2:
                 raise ResolveError(error("bad-call", "poly(x, c0, c1, ...)", c.span))
@@ -303,8 +305,8 @@ class ExprLowerer:
                     error("bad-call", "force(frame.axis) takes a frame axis", c.span)
                 )
             f, axis = self.scope.frame_axis(pos[0].value)
-            unit = tuple(1.0 if a == axis else 0.0 for a in AXES)
-            return ir.Force(unit, f), U.FORCE  # type: ignore[arg-type]
+            x, y, z = (1.0 if a == axis else 0.0 for a in AXES)
+            return ir.Force((x, y, z), f), U.FORCE
         raise ResolveError(
             error("unknown-function", f"unknown function `{n}`", c.span, _hint_fn(n))
         )

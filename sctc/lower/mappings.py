@@ -3,16 +3,18 @@
 from __future__ import annotations
 
 import dataclasses
+from typing import cast
 
 from sctc import ir
 from sctc.diagnostics import did_you_mean, error
 from sctc.ir import units as U
 from sctc.lower.exprs import span_of
 from sctc.lower.scope import ResolveError
+from sctc.lower.state import LoweringState, Vec3
 from sctc.parse import ast as A
 
 
-class MappingLowering:
+class MappingLowering(LoweringState):
     """Mixin of ``SkillLowerer``: ``map`` statements."""
 
     def _map_term(self, e: A.Expr) -> tuple[ir.MapTerm, float]:
@@ -23,10 +25,11 @@ class MappingLowering:
         if isinstance(e, A.BinOp) and e.op == "*":
             for a, b in ((e.left, e.right), (e.right, e.left)):
                 lo, d = self.el.lower(a)
-                if self.el.const(lo) is not None:
+                factor = self.el.const(lo)
+                if factor is not None:
                     self.el.check_dim(d, U.NONE, a, "a mapping's factor")
                     t, k = self._map_term(b)
-                    return t, k * self.el.const(lo)
+                    return t, k * factor
         if isinstance(e, A.Ref) and len(e.parts) == 1:
             name = e.parts[0]
             if name in self.scope.channels:
@@ -43,11 +46,15 @@ class MappingLowering:
         if isinstance(e, A.Call) and e.name == "normalized_scalar":
             return self._normalized_scalar(e), 1.0
         if isinstance(e, A.BinOp) and e.op in "+-":
-            a, ka = self._map_term(e.left)
-            b, kb = self._map_term(e.right)
+            ta, ka = self._map_term(e.left)
+            tb, kb = self._map_term(e.right)
             kb = -kb if e.op == "-" else kb
+            # a sum of map terms, held in ir.Binary (whose operands are declared ir.Expr; a
+            # NormalizedScalar term is not one)
             return ir.Binary(
-                "+", ir.Binary("*", ir.Const(ka), a), ir.Binary("*", ir.Const(kb), b)
+                "+",
+                ir.Binary("*", ir.Const(ka), cast(ir.Expr, ta)),
+                ir.Binary("*", ir.Const(kb), cast(ir.Expr, tb)),
             ), 1.0
         raise ResolveError(
             error(
@@ -111,13 +118,13 @@ class MappingLowering:
             else:
                 ks = [self.el.constant(sc, U.NONE, "the scale")] * len(pos)
         ks += [0.0] * (3 - len(ks))
-        scaling = tuple(k if ch else 0.0 for k, ch in zip(ks, chans))
+        scaling = cast(Vec3, tuple(k if ch else 0.0 for k, ch in zip(ks, chans)))
         input_frame = (
-            self.scope.frame_only(kw["in"])
+            self.scope.frame_only(cast(A.Ref, kw["in"]))
             if "in" in kw
             else self.scope.role_frame("wheelchair", "origin", c.span)
         )
-        return ir.NormalizedScalar(tuple(chans), scaling, frame, axis, input_frame)  # type: ignore[arg-type]
+        return ir.NormalizedScalar(tuple(chans), scaling, frame, axis, input_frame)
 
     def _map(self, s: A.MapStmt, mappings: list[ir.Mapping]) -> None:
         term, k = self._map_term(s.source)

@@ -86,14 +86,15 @@ class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
                 )
                 inst = None
             roles[p.name] = Role(p.name, p.cls, p.in_hand, inst)
-        goal = None
+        goal: str | None = None
         for name in ("goal", "target"):
             if name in roles and not roles[name].in_hand:
                 goal = name
                 break
         if goal is None:
             goal = next((r.name for r in roles.values() if not r.in_hand), None)
-        channels, trigger = ("x1", "x2", "x3"), True
+        channels: tuple[str, ...] = ("x1", "x2", "x3")
+        trigger = True
         if sk.interface is not None:
             names = sk.interface.names
             trigger = "trigger" in names
@@ -193,50 +194,6 @@ class SkillLowerer(MappingLowering, ConstraintLowering, ControllerLowering):
         if len(vals) != 3:
             raise ResolveError(error("bad-vector", f"{what} needs three numbers", v.span))
         return (vals[0], vals[1], vals[2])
-
-    def _vector(self, v: A.Expr, dim: U.Dim | None, what: str) -> list[float]:
-        if not isinstance(v, A.Vec):
-            raise ResolveError(
-                error("bad-vector", f"{what} must be a list `[a, b, ...]`", span_of(v))
-            )
-        scale, vdim = 1.0, None
-        if v.unit:
-            try:
-                scale, vdim = U.parse_unit(v.unit)
-            except U.UnitError as exc:
-                raise ResolveError(error("unknown-unit", str(exc), v.span)) from None
-            if dim is not None and vdim != dim:
-                raise ResolveError(
-                    error(
-                        "unit-mismatch",
-                        f"{what} should be {U.describe(dim)}, but this is {U.describe(vdim)}",
-                        v.span,
-                    )
-                )
-        out = []
-        for item in v.items:
-            e, d = self.el.lower(item)
-            c = self.el.const(e)
-            if c is None:
-                raise ResolveError(
-                    error("not-constant", f"{what} must hold constants", span_of(item))
-                )
-            if d is not None:
-                if v.unit:
-                    raise ResolveError(
-                        error(
-                            "unit-mismatch",
-                            "give the unit once, after the list, or on every item",
-                            span_of(item),
-                        )
-                    )
-                self.el.check_dim(d, dim, item, what)
-                out.append(c)
-            else:
-                if not v.unit:
-                    self.el.check_dim(None, dim, item, what)
-                out.append(c * scale)
-        return out
 
     # ------------------------------------------------------------------ phases
     def _phase_table(self) -> dict[str, A.PhaseDef]:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
+from typing import cast
 
 from sctc.diagnostics import Diagnostic, error
 from sctc.ir import IDENTITY, Pose
@@ -24,6 +25,8 @@ from sctc.objects.db_types import (
     Property,
 )
 from sctc.objects.expr import Quantity, coordinate
+
+_Vec3 = tuple[float, float, float]
 
 
 def parse_quantity(v: object) -> tuple[float, U.Dim]:
@@ -51,8 +54,8 @@ def _evaluated(f: FrameSpec, props: dict[str, Quantity]) -> FrameSpec:
     v = [coordinate(x, props, U.LENGTH if i < 3 else U.ANGLE) for i, x in enumerate(f.raw)]
     return FrameSpec(
         f.name,
-        Pose(tuple(v[:3]), tuple(v[3:])),
-        f.facing_body,  # type: ignore[arg-type]
+        Pose(cast(_Vec3, tuple(v[:3])), cast(_Vec3, tuple(v[3:]))),  # raw holds six coordinates
+        f.facing_body,
         f.facing_toward,
         f.raw,
         f.on,
@@ -134,7 +137,7 @@ def _model(cls: str, mv: LV, path: str, diags: list[Diagnostic]) -> ModelSpec | 
         )
         return None
     ((kind, _),) = mv.keys
-    val = mv.value[kind]  # type: ignore[index]
+    val = mv.value[kind]
     if not isinstance(val.value, str) or not val.value:
         diags.append(error("class-format", f"{cls}.model.{kind}: expected a name", val.span))
         return None
@@ -154,7 +157,7 @@ def _properties(cls: str, pb: LV, diags: list[Diagnostic]) -> tuple[Property, ..
         return ()
     out = []
     for pname, ps in pb.keys:
-        pv = pb.value[pname]  # type: ignore[index]
+        pv = pb.value[pname]
         if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", pname) or pname in RESERVED:
             diags.append(
                 error(
@@ -183,7 +186,7 @@ def parse_classes(root: LV | None, path: str, diags: list[Diagnostic]) -> list[C
         return []
     classes = []
     for name, ks in root.keys:
-        body: LV = root.value[name]  # type: ignore[index]
+        body: LV = root.value[name]
         if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name):
             diags.append(error("class-format", f"`{name}` is not a class name", ks))
             continue
@@ -200,7 +203,7 @@ def parse_classes(root: LV | None, path: str, diags: list[Diagnostic]) -> list[C
                 diags.append(error("class-format", f"{name}.frames: expected a mapping", fb.span))
             else:
                 for fname, _ in fb.keys:
-                    f = _frame(name, fname, fb.value[fname], diags)  # type: ignore[index]
+                    f = _frame(name, fname, fb.value[fname], diags)
                     if f is not None:
                         frames.append(f)
         pb = body.get("properties")

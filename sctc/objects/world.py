@@ -101,7 +101,7 @@ def _params(
         bparams = {p.name: p for p in b.params} if b is not None else {}
     out = []
     for pname, ps in pv.keys:
-        v = pv.value[pname]  # type: ignore[index]
+        v = pv.value[pname]
         unchecked = not models and pname not in props
         if pname not in props and pname not in bparams and not unchecked:
             known = sorted(set(props) | set(bparams))
@@ -278,7 +278,7 @@ def _start(sv: LV, names: set[str], diags: list[Diagnostic]) -> WorldStart | Non
         )
         return None
     kind = sv.keys[0][0]
-    v: LV = sv.value[kind]  # type: ignore[index]
+    v: LV = sv.value[kind]
     if kind == "arm":
         items = v.value if isinstance(v.value, list) else None
         if items is None or len(items) != N_ARM:
@@ -400,7 +400,7 @@ def load_world(
                         )
                     )
                     continue
-                lv = objects.value[name]  # type: ignore[index]
+                lv = objects.value[name]
                 inst, db = _instance(name, ks, lv, scene, db, diags, models)
                 if inst is not None:
                     instances.append(inst)
@@ -429,7 +429,7 @@ def _parse_start(st: LV, names: set[str], diags: list[Diagnostic]) -> WorldStart
     """``start``: home, ``{arm: [..]}``, ``{before: OBJECT, back: 20 cm}``, ``{in_hand: X}``."""
     if st.is_map and st.get("before") is not None:
         unknown_keys(st, ("before", "back"), "start", "world-format", diags)
-        one = LV({"before": st.value["before"]}, st.span, (("before", st.key_span("before")),))  # type: ignore[index]
+        one = LV({"before": st.value["before"]}, st.span, (("before", st.key_span("before")),))
         got = _start(one, names, diags)
         b = st.get("back")
         if got is not None and b is not None:

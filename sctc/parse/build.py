@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from lark import Token, Transformer, v_args
 
 import sctc.parse.ast as A
@@ -234,7 +236,7 @@ class AstBuilder(Transformer):
 
     def frame_def(self, meta, ch):
         name, base, *mods = ch
-        seen: dict[str, object] = {}
+        seen: dict[str, Any] = {}  # each modifier's value, as its rule built it
         for key, value in mods:
             if key in seen:
                 raise BuildError(

@@ -15,19 +15,21 @@ transition), Algorithm 1 (each mapping applied in its reference frame) and Algor
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import TypeVar, cast
 
 import numpy as np
 
 from sctc import ir
 from sctc.codegen.lower import FACING_BLEND  # [m] the same facing-frame definition
+from sctc.geometry import spatial
 from sctc.geometry.pose import AXES
-from sctc.runtime import se3
 
 NORM_EPS = 1e-12
+_T = TypeVar("_T")
 
 
 def _pose(p: ir.Pose) -> np.ndarray:
-    return se3.euler_pose(p.xyz, p.rpy)
+    return spatial.euler_pose(p.xyz, p.rpy)
 
 
 def _norm(v: np.ndarray) -> float:
@@ -87,20 +89,20 @@ class NpScope:
 
     def dof_pose(self, subject: ir.FrameExpr, ref: ir.FrameExpr | None) -> np.ndarray:
         if ref is None and isinstance(subject, ir.FacingFrame):
-            return se3.inv(self.frame(subject)) @ self.frame(subject.body)
+            return spatial.inv(self.frame(subject)) @ self.frame(subject.body)
         s = self.frame(subject)
-        return s if ref is None else se3.inv(self.frame(ref)) @ s
+        return s if ref is None else spatial.inv(self.frame(ref)) @ s
 
     def expr(self, e: ir.Expr) -> float:
         if isinstance(e, ir.Const):
             return float(e.value)
         if isinstance(e, ir.Dof):
-            return float(se3.euler_of(self.dof_pose(e.subject, e.ref))[ir.DOFS.index(e.dof)])
+            return float(spatial.euler_of(self.dof_pose(e.subject, e.ref))[ir.DOFS.index(e.dof)])
         if isinstance(e, ir.Distance):
             a, b = self.frame(e.a), self.frame(e.b)
             ref = b if e.frame is None else self.frame(e.frame)
             dp = ref[:3, :3].T @ (a[:3, 3] - b[:3, 3])
-            rel = se3.euler_of(se3.inv(b) @ a)
+            rel = spatial.euler_of(spatial.inv(b) @ a)
             c = np.array([dp[i] if i < 3 else rel[i] for i in map(ir.DOFS.index, e.dofs)])
             return float(np.sqrt(np.sum(np.asarray(e.weights) * c**2) + NORM_EPS))
         if isinstance(e, ir.AxisAngle):
@@ -121,16 +123,15 @@ class NpScope:
         if isinstance(e, ir.Input):
             return self.w.channel(e.channel)
         if isinstance(e, ir.Unary):
-            a = self.expr(e.arg)
-            return {"neg": -a, "abs": abs(a), "sin": np.sin(a), "cos": np.cos(a)}.get(
-                e.op, np.sqrt(abs(a))
-            )
+            x = self.expr(e.arg)
+            ops = {"neg": -x, "abs": abs(x), "sin": np.sin(x), "cos": np.cos(x)}
+            return float(ops[e.op] if e.op in ops else np.sqrt(abs(x)))
         if isinstance(e, ir.Binary):
-            a, b = self.expr(e.left), self.expr(e.right)
-            return {"+": a + b, "-": a - b, "*": a * b}.get(e.op, a / b if b else np.inf)
+            x, y = self.expr(e.left), self.expr(e.right)
+            return {"+": x + y, "-": x - y, "*": x * y}.get(e.op, x / y if y else np.inf)
         if isinstance(e, ir.Polynomial):
-            a = self.expr(e.arg)
-            return float(sum(c * a**i for i, c in enumerate(e.coeffs)))
+            x = self.expr(e.arg)
+            return float(sum(k * x**i for i, k in enumerate(e.coeffs)))
         if isinstance(e, ir.Clamp):
             return min(max(self.expr(e.arg), e.lo), e.hi)
         if isinstance(e, ir.Ramp):
@@ -170,8 +171,10 @@ class NpScope:
         if isinstance(t, ir.Const):
             return float(t.value)
         if isinstance(t, ir.Binary):
-            a, b = self.map_term(t.left), self.map_term(t.right)
-            return {"+": a + b, "-": a - b, "*": a * b}.get(t.op, a / b if b else 0.0)
+            # a mapping's binary terms hold mapping terms (sctc.lower.mappings)
+            x = self.map_term(cast(ir.MapTerm, t.left))
+            y = self.map_term(cast(ir.MapTerm, t.right))
+            return {"+": x + y, "-": x - y, "*": x * y}.get(t.op, x / y if y else 0.0)
         if isinstance(t, ir.NormalizedScalar):
             v = np.array(
                 [0.0 if c is None else self.w.channel(c) * s for c, s in zip(t.channels, t.scaling)]
@@ -193,7 +196,7 @@ def _orthonormalize(H: np.ndarray) -> np.ndarray:
     return out
 
 
-def _first(e: ir.Expr, kind: type) -> object | None:
+def _first(e: ir.Expr, kind: type[_T]) -> _T | None:
     if isinstance(e, kind):
         return e
     for name in ("arg", "left", "right"):
@@ -296,7 +299,7 @@ class Baseline:
                         for i, c in enumerate(m.components)
                     ]
                 )
-                H = F @ se3.euler_pose(d[:3], d[3:]) @ se3.inv(F) @ H
+                H = F @ spatial.euler_pose(d[:3], d[3:]) @ spatial.inv(F) @ H
         for a in self.phase.auto:
             # smooth-step progress (the baseline needs no time-optimal profile)
             def s(t: float, T: float = a.duration) -> float:
@@ -307,7 +310,7 @@ class Baseline:
             F = NpScope(H, self).frame(a.ref)
             d = np.zeros(6)
             d[ir.DOFS.index(a.dof)] = a.amount * ds
-            H = F @ se3.euler_pose(d[:3], d[3:]) @ se3.inv(F) @ H
+            H = F @ spatial.euler_pose(d[:3], d[3:]) @ spatial.inv(F) @ H
         return H
 
     # ------------------------------------------------------------------ Algorithm 2
@@ -360,13 +363,13 @@ class Baseline:
             S = scope.frame(dof.subject)
             R = np.eye(4) if dof.ref is None else scope.frame(dof.ref)
         T = np.linalg.inv(S) @ H  # Algorithm 2 line 4
-        e = se3.euler_of(se3.inv(R) @ S)
+        e = spatial.euler_of(spatial.inv(R) @ S)
         i = ir.DOFS.index(dof.dof)
 
         def family(v: float) -> np.ndarray:
             ee = e.copy()
             ee[i] = v
-            return R @ se3.euler_pose(ee[:3], ee[3:]) @ T  # F_c @ T
+            return R @ spatial.euler_pose(ee[:3], ee[3:]) @ T  # F_c @ T
 
         if c.expr is dof:
             v = min(max(e[i], c.lo), c.hi)
@@ -389,7 +392,7 @@ class Baseline:
     def _manifold(self, H: np.ndarray, c: ir.Manifold) -> np.ndarray:
         scope = NpScope(H, self)
         R = scope.frame(c.ref)
-        q = (se3.inv(R) @ scope.frame(c.subject))[:3, 3]
+        q = (spatial.inv(R) @ scope.frame(c.subject))[:3, 3]
         P = c.param
         qc = q.copy()
         if c.kind == "cone":
@@ -418,10 +421,10 @@ class Baseline:
             sc = {"above": max(s, 0.0), "below": min(s, 0.0), "on": 0.0}[side]
             qc = q + (sc - s) * n
         elif c.kind == "sphere":
-            r = np.linalg.norm(q)
+            rq = float(np.linalg.norm(q))
             rad, side = float(P("radius")), str(P("side", "inside"))
-            rc = {"inside": min(r, rad), "outside": max(r, rad), "on": rad}[side]
-            qc = q * (rc / r) if r > 0 else q
+            rc = {"inside": min(rq, rad), "outside": max(rq, rad), "on": rad}[side]
+            qc = q * (rc / rq) if rq > 0 else q
         elif c.kind == "box":
             qc = np.clip(q, np.asarray(P("lo")), np.asarray(P("hi")))
         else:

@@ -28,7 +28,7 @@ class MeasuredState(NamedTuple):
     end-effector -> object transform. ``wheelchair``: 4x4 world pose.
     """
 
-    wrench: Sequence[float] | None = None
+    wrench: Sequence[float] | np.ndarray | None = None
     objects: Mapping[str, np.ndarray] | None = None
     grasped: Mapping[str, bool] | None = None
     grasps: Mapping[str, np.ndarray] | None = None

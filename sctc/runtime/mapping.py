@@ -7,6 +7,7 @@ import weakref
 
 import numpy as np
 
+from sctc.geometry.buffers import bind
 from sctc.runtime.step import BoundSkill
 
 
@@ -30,10 +31,7 @@ class _Probe:
         self.H = np.zeros(16)
         self.P = np.zeros(n_p)
         self.out = np.zeros(16)
-        self._buf, self._call = fn.buffer()
-        self._buf.set_arg(0, memoryview(self.H))
-        self._buf.set_arg(1, memoryview(self.P))
-        self._buf.set_res(0, memoryview(self.out))
+        self._buf, self._call = bind(fn, (self.H, self.P), (self.out,))
 
     def __call__(self) -> np.ndarray:
         self._call()

@@ -31,6 +31,8 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 import proxsuite
 
+from sctc.geometry.buffers import bind
+
 if TYPE_CHECKING:
     from sctc.codegen.compile import CompiledPhase
 
@@ -121,20 +123,16 @@ class Projector:
         self.va = np.zeros(1)
         self.me = np.zeros(1)
         f = functions or phase.functions
-        self._start_buf, self._start = f["start"].buffer()
-        for i, a in enumerate((self.H_prev, self.P)):
-            self._start_buf.set_arg(i, memoryview(a))
-        for i, r in enumerate(
-            (self.H_im, self.q, self._cbuf, self.l, self.u, self.vh, self.va, self.me)
-        ):
-            self._start_buf.set_res(i, memoryview(r))
-        self._iter_buf, self._iter = f["iter"].buffer()
-        for i, a in enumerate((self.H_k, self.delta, self.H_im, self.P)):
-            self._iter_buf.set_arg(i, memoryview(a))
-        for i, r in enumerate(
-            (self.H_next, self.q, self._cbuf, self.l, self.u, self.vh, self.va, self.me)
-        ):
-            self._iter_buf.set_res(i, memoryview(r))
+        self._start_buf, self._start = bind(
+            f["start"],
+            (self.H_prev, self.P),
+            (self.H_im, self.q, self._cbuf, self.l, self.u, self.vh, self.va, self.me),
+        )
+        self._iter_buf, self._iter = bind(
+            f["iter"],
+            (self.H_k, self.delta, self.H_im, self.P),
+            (self.H_next, self.q, self._cbuf, self.l, self.u, self.vh, self.va, self.me),
+        )
         self.hard = np.array([r.hard for r in phase.rows], dtype=bool)
         self._trust = np.inf
         self.Q = np.diag(phase.hessian)

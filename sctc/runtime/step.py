@@ -16,8 +16,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-import sctc.runtime.se3 as se3
 from sctc.codegen.layout import ParamLayout
+from sctc.geometry import spatial
+from sctc.geometry.buffers import bind as bind_buffers
 from sctc.runtime.io import BindError as BindError
 from sctc.runtime.io import Event as Event
 from sctc.runtime.io import MeasuredState as MeasuredState
@@ -91,14 +92,10 @@ class BoundSkill:
         self._guards = []
         self._guard_arrays = []
         for p, f in zip(skill.phases, fns):
-            g = (f or p.functions)["guards"]
+            gf = (f or p.functions)["guards"]
             first = np.zeros(1)
-            outs = (first, np.zeros(g.numel_out(1)), np.zeros(g.numel_out(2)))
-            buf, call = g.buffer()
-            buf.set_arg(0, memoryview(self.H_prev))
-            buf.set_arg(1, memoryview(self.P))
-            for i, o in enumerate(outs):
-                buf.set_res(i, memoryview(o))
+            outs = (first, np.zeros(gf.numel_out(1)), np.zeros(gf.numel_out(2)))
+            buf, call = bind_buffers(gf, (self.H_prev, self.P), outs)
             self._guards.append((buf, call, first, outs))
             self._guard_arrays.append(outs)
         self.log: collections.deque[Event] = collections.deque(maxlen=config.log_size)
@@ -277,7 +274,7 @@ class BoundSkill:
             return False
         cur = self.P[i : i + 16].reshape(4, 4, order="F")
         if limit:
-            new, lim = se3.limit_step(cur, H, self.cfg.max_step_m, self.cfg.max_step_rad)
+            new, lim = spatial.limit_step(cur, H, self.cfg.max_step_m, self.cfg.max_step_rad)
         else:
             new, lim = H, False
         self.P[i : i + 16] = new.ravel(order="F")
@@ -348,15 +345,15 @@ class BoundSkill:
         its = 0
         for margin in (STEP_MARGIN, STEP_MARGIN / 4):
             # clip with a margin, then pull the clipped pose back onto the hard rows
-            Hc, _ = se3.limit_step(A, B, margin * mlin, margin * mang)
+            Hc, _ = spatial.limit_step(A, B, margin * mlin, margin * mang)
             fixed = pj.correct_hard(Hc.ravel(order="F"))
             if fixed is None:
                 continue
             its += fixed.iterations
-            Hf, cut = se3.limit_step(A, fixed.H.reshape(4, 4, order="F"), mlin, mang)
+            Hf, cut = spatial.limit_step(A, fixed.H.reshape(4, 4, order="F"), mlin, mang)
             if not cut:
                 return Hf.ravel(order="F"), fixed.violation, True, its
-        Hf, _ = se3.limit_step(A, B, mlin, mang)
+        Hf, _ = spatial.limit_step(A, B, mlin, mang)
         H_cut = Hf.ravel(order="F")
         return H_cut, pj.violation_at(H_cut, res.relaxed), True, None
 

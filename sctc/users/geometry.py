@@ -68,15 +68,3 @@ def saturate(v: np.ndarray, vmax: float) -> np.ndarray:
     """``v`` scaled down to norm ``vmax`` if longer."""
     n = float(np.linalg.norm(v))
     return v if n <= vmax or n == 0 else v * (vmax / n)
-
-
-def rotation_error(R_from: np.ndarray, R_to: np.ndarray) -> np.ndarray:
-    """Rotation vector [rad] (world frame) taking ``R_from`` to ``R_to``."""
-    R = R_to @ R_from.T
-    c = np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0)
-    angle = float(np.arccos(c))
-    axis = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    s = np.linalg.norm(axis)
-    if s < 1e-9:
-        return np.zeros(3)
-    return axis / s * angle

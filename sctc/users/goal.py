@@ -29,7 +29,7 @@ import zlib
 
 import numpy as np
 
-from sctc.runtime.se3 import euler_of, euler_pose
+from sctc.geometry.spatial import euler_of, euler_pose
 from sctc.users.geometry import cross3, saturate
 from sctc.users.intents import Intent, Z, hand, lag
 

@@ -29,7 +29,8 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
-from sctc.users.geometry import channels_for, ee_twist, rotation_error, saturate
+from sctc.geometry.spatial import rotation_error
+from sctc.users.geometry import channels_for, ee_twist, saturate
 from sctc.users.goal import GoalIntent, View, ViewError
 from sctc.users.intents import V_MAX, W_MAX, Intent, Z, hand
 
@@ -153,6 +154,7 @@ class PlanIntent:
         from sctc.runtime.mapping import phase_mapping
 
         rt = self.plan
+        assert rt is not None, "the plan is bound before the first observation"
         ph = rt.skill.phases[rt.phase_index]
         return obs._replace(
             phase=rt.phase,

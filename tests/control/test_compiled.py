@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from sctc.control import ControllerStack, WholeBodyFollower
-from sctc.control.spatial import pose, rot_z
+from sctc.geometry.spatial import pose, rot_z
 from sctc.ir import ControllerParams, HandCommand, WholeBodyBounds
 from sctc.robot.state import RobotState
 from sctc.sim import Simulation, load_scene

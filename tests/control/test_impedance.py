@@ -5,7 +5,7 @@ import pytest
 
 from sctc.control.compiled import Buffered, build_law
 from sctc.control.impedance import ImpedanceConfig, ImpedanceGains, impedance_torque
-from sctc.control.spatial import exp3
+from sctc.geometry.spatial import exp3
 from sctc.ir import ControllerParams
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from sctc.control import InterpolatorLimits, PoseInterpolator, auto_motion_profile
-from sctc.control.spatial import exp3, log3, pose, rpy_matrix
+from sctc.geometry.spatial import exp3, log3, pose, rpy_matrix
 
 
 def test_interpolator_respects_limits_and_arrives():

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from sctc.control import WholeBodyFollower
-from sctc.control.spatial import pose, rot_z, yaw_of
+from sctc.geometry.spatial import pose, rot_z, yaw_of
 from sctc.ir import ControllerParams, WholeBodyBounds
 
 

@@ -18,10 +18,10 @@ from sctc.geometry import (
     plane_rows,
     pose_jacobian,
     rotation_from_euler,
+    spatial,
     sphere_rows,
     weighted_distance,
 )
-from sctc.runtime import se3
 
 RNG = np.random.default_rng(3)
 
@@ -44,7 +44,7 @@ def test_euler_convention_matches_rz_ry_rx():
     Rz = np.array([[np.cos(y), -np.sin(y), 0], [np.sin(y), np.cos(y), 0], [0, 0, 1]])
     np.testing.assert_allclose(R, Rz @ Ry @ Rx, atol=1e-14)
     np.testing.assert_allclose(_num(lambda M: euler_from_rotation(M), R), rpy, atol=1e-12)
-    np.testing.assert_allclose(se3.euler_pose((0, 0, 0), rpy)[:3, :3], R, atol=1e-14)
+    np.testing.assert_allclose(spatial.euler_pose((0, 0, 0), rpy)[:3, :3], R, atol=1e-14)
 
 
 @pytest.mark.parametrize(
@@ -52,14 +52,14 @@ def test_euler_convention_matches_rz_ry_rx():
 )
 def test_exp_log_round_trip(w):
     R = _num(lambda v: exp_so3(v), w)
-    np.testing.assert_allclose(R, se3.exp_so3(w), atol=1e-12)
+    np.testing.assert_allclose(R, spatial.exp3(w), atol=1e-12)
     np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
     np.testing.assert_allclose(_num(lambda M: log_so3(M), R), w, atol=1e-9)
-    np.testing.assert_allclose(se3.log_so3(R), w, atol=1e-9)
+    np.testing.assert_allclose(spatial.log3(R), w, atol=1e-9)
 
 
 def _random_pose() -> np.ndarray:
-    return se3.euler_pose(RNG.uniform(-1, 1, 3), RNG.uniform(-1.2, 1.2, 3))
+    return spatial.euler_pose(RNG.uniform(-1, 1, 3), RNG.uniform(-1.2, 1.2, 3))
 
 
 def _fd_check(fn, H: np.ndarray, eps: float = 1e-6, rtol: float = 1e-5):
@@ -73,14 +73,14 @@ def _fd_check(fn, H: np.ndarray, eps: float = 1e-6, rtol: float = 1e-5):
     for i in range(6):
         d = np.zeros(6)
         d[i] = eps
-        vp = np.array(F(se3.retract(H, d).ravel(order="F"))[0])
-        vm = np.array(F(se3.retract(H, -d).ravel(order="F"))[0])
+        vp = np.array(F(spatial.retract(H, d).ravel(order="F"))[0])
+        vm = np.array(F(spatial.retract(H, -d).ravel(order="F"))[0])
         Jfd[:, i] = ((vp - vm) / (2 * eps)).ravel()
     np.testing.assert_allclose(J0, Jfd, rtol=rtol, atol=1e-7)
     assert np.isfinite(v0).all()
 
 
-REF = se3.euler_pose((0.2, -0.1, 0.3), (0.1, 0.2, -0.4))
+REF = spatial.euler_pose((0.2, -0.1, 0.3), (0.1, 0.2, -0.4))
 REF_P = Pose3(ca.DM(REF[:3, :3]), ca.DM(REF[:3, 3]))
 
 

@@ -25,9 +25,9 @@ def one_phase(*constraints, mappings=(XYZ,)) -> ir.Skill:
 
 
 def pose(xyz, rpy=(0.0, 0.0, 0.0)) -> np.ndarray:
-    from sctc.runtime import se3
+    from sctc.geometry import spatial
 
-    return se3.euler_pose(xyz, rpy)
+    return spatial.euler_pose(xyz, rpy)
 
 
 def project_once(skill: ir.Skill, H: np.ndarray, mode: str = "qp", config=FREE):

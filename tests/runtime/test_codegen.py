@@ -9,7 +9,8 @@ from ir_examples import listing1_mappings, pour_water_world
 
 from sctc import ir
 from sctc.codegen import LoweringError, compile_skill
-from sctc.runtime import World, bind, se3
+from sctc.geometry import spatial
+from sctc.runtime import World, bind
 
 
 def flat(H):
@@ -25,8 +26,8 @@ def _fd_rows(fn, H, P, eps=1e-6):
     for i in range(6):
         d = np.zeros(6)
         d[i] = eps
-        gp = np.array(fn(flat(se3.retract(H, d)), P)[0]).ravel()
-        gm = np.array(fn(flat(se3.retract(H, -d)), P)[0]).ravel()
+        gp = np.array(fn(flat(spatial.retract(H, d)), P)[0]).ravel()
+        gm = np.array(fn(flat(spatial.retract(H, -d)), P)[0]).ravel()
         Jfd[:, i] = (gp - gm) / (2 * eps)
     return g0, J, Jfd
 
@@ -38,7 +39,9 @@ def test_every_phase_jacobian_matches_finite_differences(skill, request):
         if not ph.rows:
             continue
         for _ in range(10):
-            H = b.target_pose @ se3.euler_pose(RNG.uniform(-0.1, 0.1, 3), RNG.uniform(-0.4, 0.4, 3))
+            H = b.target_pose @ spatial.euler_pose(
+                RNG.uniform(-0.1, 0.1, 3), RNG.uniform(-0.4, 0.4, 3)
+            )
             _, J, Jfd = _fd_rows(ph.functions["rows"], H, b.P)
             # ramps and clamps have kinks; skip samples sitting on one
             np.testing.assert_allclose(J, Jfd, rtol=1e-4, atol=1e-6, err_msg=ph.name)
@@ -67,7 +70,7 @@ def test_algorithm1_on_listing1_by_hand(pour):
     w = pour_water_world()
     ee = w["ee"]
     # put the mug straight ahead (+x) of the tip so that tip_goal is axis-aligned
-    tip = ee @ w["grasps"]["bottle"] @ se3.euler_pose((0, 0, 0.12), (0, 0, 0))
+    tip = ee @ w["grasps"]["bottle"] @ spatial.euler_pose((0, 0, 0.12), (0, 0, 0))
     target = np.eye(4)
     target[:3, 3] = tip[:3, 3] + (0.4, 0.0, -0.3)
     b = bind(pour, World({"bottle": w["objects"]["bottle"], "target": target}, w["grasps"]), ee)
@@ -87,11 +90,11 @@ def test_algorithm1_on_listing1_by_hand(pour):
     p_tip = tip[:3, 3] + (0.0, 0.0, x3 * 0.10 * dt)
     F = np.eye(4)
     F[:3, 3] = p_tip  # tip_goal: origin at the tip, axes = world (mug along +x)
-    Fd = F @ se3.euler_pose((0, 0, 0), (0, theta, 0))
+    Fd = F @ spatial.euler_pose((0, 0, 0), (0, theta, 0))
     expected = Fd @ np.linalg.inv(F) @ H1
     np.testing.assert_allclose(Him, expected, atol=1e-12)
     # the tip itself does not move under the rotation
-    tip_new = Him @ w["grasps"]["bottle"] @ se3.euler_pose((0, 0, 0.12), (0, 0, 0))
+    tip_new = Him @ w["grasps"]["bottle"] @ spatial.euler_pose((0, 0, 0.12), (0, 0, 0))
     np.testing.assert_allclose(tip_new[:3, 3], p_tip, atol=1e-12)
 
 
@@ -108,7 +111,7 @@ def test_guards_report_values(pour_bound):
     tip = (
         b.target_pose
         @ pour_water_world()["grasps"]["bottle"]
-        @ se3.euler_pose((0, 0, 0.12), (0, 0, 0))
+        @ spatial.euler_pose((0, 0, 0.12), (0, 0, 0))
     )
     opening = pour_water_world()["objects"]["target"][:3, 3] + (0, 0, 0.1)
     d = np.linalg.norm((tip[:3, 3] - opening)[:2])
@@ -161,7 +164,7 @@ def test_numpy_baseline_algorithm1_matches_compiled_mapping(pour):
             continue
         for _ in range(5):
             x = rng.uniform(-1, 1, 3)
-            H = w["ee"] @ se3.euler_pose(rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.3, 0.3, 3))
+            H = w["ee"] @ spatial.euler_pose(rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.3, 0.3, 3))
             P = b.P.copy()
             P[L.scalar("dt")] = 0.05
             P[: L.n_channels] = x

@@ -9,7 +9,8 @@ from hypothesis import strategies as st
 from ir_examples import open_door, open_door_world, pour_water, pour_water_world
 
 from sctc.codegen import compile_skill
-from sctc.runtime import MeasuredState, RuntimeConfig, World, bind, se3
+from sctc.geometry import spatial
+from sctc.runtime import MeasuredState, RuntimeConfig, World, bind
 
 SKILLS = {
     "pour": (compile_skill(pour_water()), pour_water_world()),
@@ -48,7 +49,7 @@ def test_step_is_total_finite_and_bounded(name, cycles):
         H = r.target_pose
         assert np.isfinite(H).all()
         np.testing.assert_allclose(H[:3, :3] @ H[:3, :3].T, np.eye(3), atol=1e-9)
-        d = se3.difference(prev, H)
+        d = spatial.difference(prev, H)
         assert np.linalg.norm(d[:3]) <= CFG.max_step_m + 1e-9
         assert np.linalg.norm(d[3:]) <= CFG.max_step_rad + 1e-9
         prev = H

@@ -15,7 +15,8 @@ from hypothesis import strategies as st
 
 from sctc import ir
 from sctc.codegen import compile_skill
-from sctc.runtime import RuntimeConfig, World, bind, se3
+from sctc.geometry import spatial
+from sctc.runtime import RuntimeConfig, World, bind
 
 sys.path.insert(0, str(Path(__file__).parent))
 from skills import TCP, WORLD, one_phase, pose  # noqa: E402
@@ -94,7 +95,7 @@ def test_no_target_leaves_the_hard_rows(kind, size, side, goals, step, inputs, t
         assert np.isfinite(H).all()
         assert _violation(b, H) <= HARD_TOL, (r.status, r.fallback)
         assert r.violation <= HARD_TOL
-        d = se3.difference(prev, H)
+        d = spatial.difference(prev, H)
         assert np.linalg.norm(d[:3]) <= step[0] + 1e-9
         assert r.fallback != "approach"  # the target never left the manifold
         prev = H

@@ -22,8 +22,9 @@ def _load(name):
 def test_library_skill_runs(name):
     from sctc.bench.skill_steps import record_trace
     from sctc.codegen import compile_skill
+    from sctc.geometry import spatial
     from sctc.objects.nominal import default_world
-    from sctc.runtime import World, bind, se3
+    from sctc.runtime import World, bind
 
     skill = _load(name)
     c = compile_skill(skill)
@@ -34,15 +35,15 @@ def test_library_skill_runs(name):
         if not ph.rows:
             continue
         for _ in range(3):
-            H = w["ee"] @ se3.euler_pose(rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.3, 0.3, 3))
+            H = w["ee"] @ spatial.euler_pose(rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.3, 0.3, 3))
             f = ph.functions["rows"]
             g, J = (np.array(x) for x in f(H.ravel(order="F"), b.P))
             Jfd = np.zeros_like(J)
             for i in range(6):
                 d = np.zeros(6)
                 d[i] = 1e-6
-                gp = np.array(f(se3.retract(H, d).ravel(order="F"), b.P)[0]).ravel()
-                gm = np.array(f(se3.retract(H, -d).ravel(order="F"), b.P)[0]).ravel()
+                gp = np.array(f(spatial.retract(H, d).ravel(order="F"), b.P)[0]).ravel()
+                gm = np.array(f(spatial.retract(H, -d).ravel(order="F"), b.P)[0]).ravel()
                 Jfd[:, i] = (gp - gm) / 2e-6
             np.testing.assert_allclose(J, Jfd, rtol=1e-4, atol=1e-5, err_msg=f"{name}:{ph.name}")
     trace = record_trace(c, w, 1500)

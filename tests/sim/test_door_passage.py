@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from sctc.control import ControllerStack
-from sctc.control.spatial import yaw_of
+from sctc.geometry.spatial import yaw_of
 from sctc.ir import ControllerParams, WholeBodyBounds
 from sctc.sim import Simulation, load_scene
 

@@ -14,7 +14,7 @@ import pytest
 
 from sctc.control import ControllerStack, RobotModel, auto_motion_profile
 from sctc.control.ik import solve_ik
-from sctc.control.spatial import exp3
+from sctc.geometry.spatial import exp3
 from sctc.ir import ControllerParams, HandCommand
 from sctc.robot import ARM_HOME
 from sctc.sim import Simulation, load_scene

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from sctc.control import ControllerStack
-from sctc.control.spatial import skew
 from sctc.episode.start import start_in_hand
+from sctc.geometry.spatial import skew
 from sctc.ir import ControllerParams, HandCommand
 from sctc.native.loop import run_closed_loop
 from sctc.sim import Simulation, load_scene

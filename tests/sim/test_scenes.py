@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from sctc.control import ControllerStack
-from sctc.control.spatial import pose, rot_z
+from sctc.geometry.spatial import pose, rot_z
 from sctc.ir import ControllerParams
 from sctc.native.loop import run_closed_loop
 from sctc.sim import Simulation, SimulationWarning, frame_poses, load_scene, wheelchair_pose

@@ -8,10 +8,10 @@ import numpy as np
 
 from sctc.codegen import compile_skill
 from sctc.frontend import check_file
+from sctc.geometry.spatial import euler_pose, inv
 from sctc.paths import skills_dir
 from sctc.runtime import UserInput, World, bind
 from sctc.runtime.mapping import phase_mapping
-from sctc.runtime.se3 import euler_pose, inv
 from sctc.users.observation import Observation
 
 _COMPILED: dict = {}

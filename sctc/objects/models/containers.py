@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from typing import TypedDict, Unpack
 
 import mujoco
 import numpy as np
@@ -41,6 +42,17 @@ SHELL_BITS = (0, 2)
 SOLID_BITS = (1, 3)
 
 
+class GeomAttrs(TypedDict, total=False):
+    """Keyword arguments of :func:`add_geom` that geoms share: collision bits, colour, and
+    MjsGeom attributes set as given."""
+
+    bits: tuple[int, int]
+    rgba: Sequence[float]
+    condim: int
+    friction: Sequence[float]
+    solref: Sequence[float]
+
+
 def quat_z(angle: float) -> np.ndarray:
     """Quaternion of a rotation by ``angle`` [rad] about z."""
     return np.array([math.cos(angle / 2), 0.0, 0.0, math.sin(angle / 2)])
@@ -59,7 +71,7 @@ def add_geom(
     gtype: mujoco.mjtGeom,
     size: Sequence[float],
     pos: Sequence[float] = (0.0, 0.0, 0.0),
-    quat: Sequence[float] | None = None,
+    quat: Sequence[float] | np.ndarray | None = None,
     bits: tuple[int, int] = SOLID_BITS,
     rgba: Sequence[float] = (0.8, 0.8, 0.8, 1.0),
     name: str = "",
@@ -109,7 +121,7 @@ def staves(
     z0: float,
     z1: float,
     slope: float = 0.0,
-    **kw: object,
+    **kw: Unpack[GeomAttrs],
 ) -> list[mujoco.MjsGeom]:
     """``n`` box staves [m] around z whose inner faces are at ``r_in`` at height ``z0``,
     from ``z0`` to ``z1``, leaning out by ``slope`` [rad]."""
@@ -121,9 +133,7 @@ def staves(
     for k in range(n):
         phi = 2 * math.pi * k / n
         pos = (rc * math.cos(phi), rc * math.sin(phi), (z0 + z1) / 2)
-        out.append(
-            add_geom(body, BOX, (wall / 2, half_w, h), pos, quat_zy(phi, slope), **kw)  # type: ignore[arg-type]
-        )
+        out.append(add_geom(body, BOX, (wall / 2, half_w, h), pos, quat_zy(phi, slope), **kw))
     return out
 
 
@@ -291,7 +301,9 @@ def build_bowl(
     root.add_freejoint(name=instance)
     r_in, wall = _inner(p)
     h, base, slope = p["height"], p["base"], p["slope"]
-    kw = dict(bits=SOLID_BITS, rgba=(0.85, 0.55, 0.3, 1.0), condim=4, solref=[0.005, 1.0])
+    kw: GeomAttrs = dict(
+        bits=SOLID_BITS, rgba=(0.85, 0.55, 0.3, 1.0), condim=4, solref=[0.005, 1.0]
+    )
     kw["friction"] = [1.0, 0.05, 0.002]
     geoms = [add_geom(root, CYLINDER, (r_in + wall, base / 2), (0, 0, base / 2), **kw)]
     geoms += staves(root, int(p["staves"]), r_in, wall, base, h, slope=slope, **kw)
@@ -307,7 +319,9 @@ def build_plate(
     """A plate: a flat disc and a low rim of staves leaning out by ``slope``."""
     root.add_freejoint(name=instance)
     r, t, rim = p["radius"], p["thickness"], p["rim"]
-    kw = dict(bits=SOLID_BITS, rgba=(0.95, 0.95, 0.95, 1.0), condim=4, solref=[0.005, 1.0])
+    kw: GeomAttrs = dict(
+        bits=SOLID_BITS, rgba=(0.95, 0.95, 0.95, 1.0), condim=4, solref=[0.005, 1.0]
+    )
     r_flat = r - rim * math.tan(p["slope"]) - t
     geoms = [add_geom(root, CYLINDER, (r_flat + t, t / 2), (0, 0, t / 2), **kw)]
     geoms += staves(root, int(p["staves"]), r_flat, t, t, t + rim, slope=p["slope"], **kw)

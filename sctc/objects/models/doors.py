@@ -18,6 +18,7 @@ from sctc.objects.models.containers import (
     DRY_FRICTION,
     SHELL_BITS,
     SOLID_BITS,
+    GeomAttrs,
     add_geom,
 )
 
@@ -26,7 +27,7 @@ LEAF = (0.6, 0.45, 0.3, 1.0)
 METAL = (0.75, 0.75, 0.78, 1.0)
 CARCASS = (0.92, 0.92, 0.9, 1.0)
 Y_AXIS_QUAT = (0.70710678, -0.70710678, 0.0, 0.0)  # a capsule's axis (z) along y
-HANDLE_KW = dict(bits=SHELL_BITS, rgba=METAL, condim=4, friction=[1.0, 0.02, 0.002])
+HANDLE_KW: GeomAttrs = dict(bits=SHELL_BITS, rgba=METAL, condim=4, friction=[1.0, 0.02, 0.002])
 # door.xml's leaf about its centre [kg m^2] for 15 kg and 0.744 x 1.99 x 0.04 m
 _LEAF_REF = ((5.0, 4.2, 0.8), 15.0, (0.04, 0.744, 1.99))
 
@@ -112,7 +113,7 @@ def build_doorway(
         p["wall_height"],
     )
     x = p["wall_offset"]
-    kw = dict(bits=SOLID_BITS, rgba=WALL)
+    kw: GeomAttrs = dict(bits=SOLID_BITS, rgba=WALL)
     add_geom(
         root,
         BOX,
@@ -150,7 +151,7 @@ def build_cupboard(
     ``hinge_side`` -1 (hinge on the left, seen from the front) and at -y for +1 (right)."""
     w, h, d, t, dt = p["width"], p["height"], p["depth"], p["panel"], p["door_thickness"]
     s = -1.0 if p["hinge_side"] > 0 else 1.0  # the free edge's side along y
-    c = dict(bits=SOLID_BITS, rgba=CARCASS)
+    c: GeomAttrs = dict(bits=SOLID_BITS, rgba=CARCASS)
     x0, x1 = -d, -dt - 0.002  # the carcass behind the door
     xm, xl = (x0 + x1) / 2, (x1 - x0) / 2
     ym = s * w / 2

@@ -19,6 +19,7 @@ from sctc.objects.models.containers import (
     DRY_FRICTION,
     SHELL_BITS,
     SOLID_BITS,
+    GeomAttrs,
     add_geom,
 )
 
@@ -124,7 +125,7 @@ def build_cabinet(
     for sy in (1, -1):
         _box(drawer, (-0.01 - length / 2, sy * wb, sz), (length / 2, 0.006, sh), **dk)
     _box(drawer, (-0.01 - length, 0, sz), (0.006, wb, sh), **dk)
-    hk = dict(
+    hk: GeomAttrs = dict(
         rgba=METAL, bits=SHELL_BITS, condim=4, friction=[1.0, 0.02, 0.002], solref=[0.02, 1.0]
     )
     hz, hx, hl = p["handle_height"], p["handle_offset"], p["handle_length"] / 2

@@ -18,6 +18,7 @@ from sctc.objects.models.containers import (
     ELLIPSOID,
     SHELL_BITS,
     SOLID_BITS,
+    GeomAttrs,
     add_geom,
     set_mass,
 )
@@ -72,7 +73,7 @@ def build_spoon(
     r, hl = p["handle_radius"], p["handle_length"] / 2
     bl, bw, bd = p["bowl_length"] / 2, p["bowl_width"] / 2, p["bowl_depth"] / 2
     xb = 2 * hl + bl  # the bowl's centre
-    kw = dict(rgba=(0.8, 0.8, 0.82, 1.0), condim=4)
+    kw: GeomAttrs = dict(rgba=(0.8, 0.8, 0.82, 1.0), condim=4)
     geoms = [
         add_geom(
             root, CAPSULE, (r, hl - r), (hl, 0, r), X_AXIS_QUAT, name=f"{instance}_handle", **kw
