@@ -1,6 +1,6 @@
 """sctc: the Shared Control Template compiler."""
 
-__version__ = "0.1.0"
+from sctc.version import __version__
 
 
 def load(path, use_c: bool = False):

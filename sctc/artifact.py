@@ -44,7 +44,7 @@ def tool_versions() -> dict[str, str]:
     import numpy
     import proxsuite
 
-    from sctc import __version__
+    from sctc.version import __version__
 
     return {
         "sctc": __version__,

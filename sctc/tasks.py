@@ -4,12 +4,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from sctc.frontend import check_file
 from sctc.objects.binding import Task as Task
 from sctc.objects.binding import bindings as bindings
 from sctc.objects.db import ObjectDB
 from sctc.objects.world import World
 from sctc.paths import skills_dir
+from sctc.verify import check_file
 
 
 def bundled_skills(root: Path | None = None) -> list[Path]:
@@ -29,7 +29,7 @@ def bundled_skills(root: Path | None = None) -> list[Path]:
 
 def search_path_skills() -> list[Path]:
     """The skills of every folder on the search path (``$SCTC_PATH``), then the bundled."""
-    from sctc.analyze.program import search_path
+    from sctc.frontend.analyze.program import search_path
 
     seen: list[Path] = []
     for root in search_path():

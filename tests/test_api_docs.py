@@ -11,11 +11,13 @@ import pytest
 from sctc import artifact
 from sctc.codegen import compile_skill
 from sctc.episode import run_episode
-from sctc.frontend import check_file
+from sctc.frontend import check
 from sctc.native.loop import run_closed_loop
 from sctc.runtime import BoundSkill, bind
+from sctc.verify import check_file
 
 PUBLIC = [
+    check,
     check_file,
     compile_skill,
     artifact.write,
@@ -42,5 +44,12 @@ def test_public_functions_say_their_args_and_returns(fn):
 
 def test_api_doc_shows_these_functions():
     text = (Path(__file__).resolve().parents[1] / "docs" / "api.md").read_text()
-    for name in ("check_file", "compile_skill", "artifact.write", "artifact.load", "bind("):
+    for name in (
+        "frontend import check",
+        "check_file",
+        "compile_skill",
+        "artifact.write",
+        "artifact.load",
+        "bind(",
+    ):
         assert name in text, name

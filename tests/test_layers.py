@@ -3,6 +3,8 @@ module level or inside a function. Imports under ``TYPE_CHECKING`` never run and
 counted (they name types for the checker)."""
 
 import ast
+import subprocess
+import sys
 from collections import defaultdict
 from pathlib import Path
 
@@ -19,7 +21,9 @@ def _modules() -> dict[str, Path]:
 
 
 def _package(name: str) -> str:
-    return ".".join(name.split(".")[:2])
+    """The unit of layering: ``sctc.<package>``, and the front end's stages one by one."""
+    parts = name.split(".")
+    return ".".join(parts[: 3 if parts[1:2] == ["frontend"] else 2])
 
 
 def _type_only(tree: ast.AST) -> set[int]:
@@ -100,13 +104,25 @@ def test_the_pipeline_runs_one_way():
     never reaches into code generation or the runtime, the runtime never into the episode."""
     g = _edges(_modules())
     later = {
-        "sctc.parse": {"sctc.analyze", "sctc.lower", "sctc.verify", "sctc.codegen"},
-        "sctc.analyze": {"sctc.lower", "sctc.verify", "sctc.codegen", "sctc.runtime"},
+        "sctc.frontend.parse": {
+            "sctc.frontend.analyze",
+            "sctc.lower",
+            "sctc.verify",
+            "sctc.codegen",
+        },
+        "sctc.frontend.analyze": {"sctc.lower", "sctc.verify", "sctc.codegen", "sctc.runtime"},
         "sctc.lower": {"sctc.verify", "sctc.codegen", "sctc.runtime"},
         "sctc.codegen": {"sctc.runtime", "sctc.native", "sctc.episode"},
         "sctc.runtime": {"sctc.episode", "sctc.users", "sctc.study"},
         "sctc.control": {"sctc.sim", "sctc.native", "sctc.runtime", "sctc.episode"},
-        "sctc.ir": {"sctc.parse", "sctc.analyze", "sctc.lower", "sctc.codegen", "sctc.runtime"},
+        "sctc.ir": {
+            "sctc.frontend",
+            "sctc.frontend.parse",
+            "sctc.frontend.analyze",
+            "sctc.lower",
+            "sctc.codegen",
+            "sctc.runtime",
+        },
     }
     for stage, ahead in later.items():
         assert not (g.get(stage, set()) & ahead), (stage, sorted(g[stage] & ahead))
@@ -123,3 +139,49 @@ def test_no_module_is_over_500_lines():
     """A module over 500 lines holds more than one thing: split it by what it holds."""
     long = {n: c for n, p in _modules().items() if (c := len(p.read_text().splitlines())) > 500}
     assert not long, long
+
+
+def test_the_import_linter_contracts_hold():
+    """The layers of pyproject.toml's [tool.importlinter], checked by import-linter."""
+    exe = Path(sys.executable).with_name("lint-imports")
+    assert exe.exists(), f"import-linter is not installed beside {sys.executable}"
+    r = subprocess.run(
+        [str(exe), "pyproject.toml"],
+        cwd=ROOT.parent,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-2000:]
+    assert "0 broken" in r.stdout
+
+
+def test_the_readme_names_each_stage_s_entry_point():
+    """The pipeline table of README.md: each stage's folder exists and its entry point
+    imports."""
+    import importlib
+    import re
+
+    text = (ROOT.parent / "README.md").read_text()
+    table = text[text.index("## The pipeline") :].split("\n\n")[2]
+    rows = [r for r in table.splitlines()[2:] if r.startswith("|")]
+    assert len(rows) >= 8, table
+    for row in rows:
+        _, _, folder, entry, _ = row.split("|")
+        for f in re.findall(r"`(sctc/[\w/]+)/`", folder)[:1]:
+            assert (ROOT.parent / f).is_dir(), f
+        name = re.findall(r"`(sctc[\w.]+)", entry)[0]
+        mod, attr = name.rsplit(".", 1)
+        assert hasattr(importlib.import_module(mod), attr), name
+
+
+def test_no_module_imports_itself_back():
+    """The module graph (grimp's, as import-linter reads it) has no cycle either: no module
+    reaches itself through its imports, inside functions included."""
+    import grimp
+
+    g = grimp.build_graph("sctc", exclude_type_checking_imports=True)
+    edges = {m: set(g.find_modules_directly_imported_by(m)) for m in g.modules}
+    assert len(edges) > 150
+    cycle = _cycle(edges)
+    assert cycle is None, " -> ".join(cycle)

@@ -90,3 +90,12 @@ def test_wheel_install_compiles_bundled_skill(tmp_path: Path):
     finally:
         p.terminate()
         p.wait(10)
+
+
+def test_the_version_is_pyproject_s():
+    import re
+
+    import sctc
+
+    text = (ROOT / "pyproject.toml").read_text()
+    assert sctc.__version__ == re.search(r'^version = "([^"]+)"', text, re.M).group(1)

@@ -7,12 +7,12 @@ import json
 import numpy as np
 
 from sctc.codegen import compile_skill
-from sctc.frontend import check_file
 from sctc.objects.nominal import default_world
 from sctc.paths import skills_dir
 from sctc.plots import phase_times
 from sctc.report import write_report
 from sctc.runtime import World, bind
+from sctc.verify import check_file
 
 
 def _runtime_log(tmp_path):

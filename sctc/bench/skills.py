@@ -9,9 +9,9 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from sctc.analyze.program import _parse_cached
-from sctc.frontend import check_file
+from sctc.frontend.analyze.program import _parse_cached
 from sctc.paths import skills_dir
+from sctc.verify import check_file
 
 LONG_SKILL = "long_skill.sct"
 

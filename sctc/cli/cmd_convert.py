@@ -15,9 +15,9 @@ def add_arguments(c) -> None:
 
 
 def run(args) -> int:
-    from sctc.analyze.program import load_module
-    from sctc.fmt import format_module
-    from sctc.yamlskill.exporter import to_yaml
+    from sctc.frontend.analyze.program import load_module
+    from sctc.frontend.fmt import format_module
+    from sctc.frontend.yamlskill.exporter import to_yaml
 
     src = Path(args.file)
     module, text, diags = load_module(src)

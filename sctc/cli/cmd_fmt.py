@@ -16,9 +16,9 @@ def add_arguments(c) -> None:
 
 
 def run(args) -> int:
-    from sctc.fmt import format_module
-    from sctc.parse import parse_text
-    from sctc.source import read
+    from sctc.frontend.fmt import format_module
+    from sctc.frontend.parse import parse_text
+    from sctc.frontend.source import read
 
     worst = 0
     for f in args.files:

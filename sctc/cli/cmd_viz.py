@@ -15,7 +15,7 @@ def add_arguments(c) -> None:
 
 
 def run(args) -> int:
-    from sctc.frontend import check_file
+    from sctc.verify import check_file
     from sctc.viz import GraphvizMissing, build_graph, to_dot, to_html, to_mermaid, to_svg
 
     res = check_file(args.file)

@@ -27,7 +27,7 @@ def print_diags(
 
 
 def check_files(args, run_lint: bool) -> tuple[int, list]:
-    from sctc.frontend import check_file
+    from sctc.verify import check_file
 
     results = []
     all_diags: list[Diagnostic] = []

@@ -29,7 +29,7 @@ def task_for(
         raise EpisodeError(f"cannot read {path}: no such file")
     if path.suffix in (".sct", ".yaml", ".yml"):
         from sctc.diagnostics import render_text
-        from sctc.frontend import check_file
+        from sctc.verify import check_file
 
         res = check_file(path, run_lint=False)
         if res.skill is None:
@@ -222,7 +222,7 @@ def run_report(task, out: Path) -> Path | None:
 
         path = skills_dir() / path
     if path.suffix in (".sct", ".yaml", ".yml") and path.exists():
-        from sctc.frontend import check_file
+        from sctc.verify import check_file
 
         res = check_file(path, run_lint=False)
         skill, source, name = res.skill, res.sources.get(str(path), ""), path.name

@@ -20,7 +20,6 @@ from sctc.episode.tasks import TaskSpec, default_tasks
 from sctc.episode.vary import Offset, draw
 from sctc.episode.vary import apply as apply_offsets
 from sctc.errors import SctcError
-from sctc.frontend import check_file
 from sctc.ir import HandCommand
 from sctc.ir import units as U
 from sctc.native.build import NativeUnavailable
@@ -32,6 +31,7 @@ from sctc.objects.world import load_world
 from sctc.paths import skills_dir
 from sctc.runtime import bind
 from sctc.sim.build import scene_source
+from sctc.verify import check_file
 
 if TYPE_CHECKING:
     from sctc.control.stack import ControllerStack

@@ -33,7 +33,7 @@ from sctc.episode.outcomes import (
     Reached,
     SkillSuccess,
 )
-from sctc.episode.tasks import TaskSpec
+from sctc.episode.task_spec import TaskSpec
 from sctc.episode.vary import VaryGroup
 from sctc.errors import SctcError
 from sctc.ir import Span
@@ -313,8 +313,8 @@ def parse_task(
                 )
             bind[role] = inst
     else:
-        from sctc.frontend import check_file
         from sctc.objects.binding import bind_roles
+        from sctc.verify import check_file
 
         res = check_file(skill, db, run_lint=False)
         if res.skill is None:

@@ -6,13 +6,13 @@ import dataclasses
 import math
 
 from sctc import ir
-from sctc.analyze.plausible import implausible
 from sctc.diagnostics import did_you_mean, error
+from sctc.frontend.analyze.plausible import implausible
+from sctc.frontend.parse import ast as A
 from sctc.ir import units as U
 from sctc.lower.exprs import span_of
 from sctc.lower.scope import ResolveError, moves_with_ee
 from sctc.lower.state import LoweringState
-from sctc.parse import ast as A
 
 MANIFOLDS = ("cone", "cylinder", "plane", "sphere", "box")
 TAU = 2 * math.pi

@@ -7,11 +7,11 @@ from typing import cast
 
 from sctc import ir
 from sctc.diagnostics import did_you_mean, error
+from sctc.frontend.parse import ast as A
 from sctc.ir import units as U
 from sctc.lower.expand import Flat
 from sctc.lower.scope import ResolveError
 from sctc.lower.state import LoweringState, Vec3
-from sctc.parse import ast as A
 
 HAND_CONFIGURATIONS = ("open", "ready", "power", "pinch", "hook", "hold", "relax", "keep")
 # A phase without a `hand` line keeps the hand as the previous phase left it (an object in

@@ -6,7 +6,7 @@ import dataclasses
 from dataclasses import dataclass
 
 from sctc.diagnostics import Diagnostic, did_you_mean, error, warning
-from sctc.parse import ast as A
+from sctc.frontend.parse import ast as A
 
 MAX_BLOCK_DEPTH = 16
 
@@ -83,7 +83,7 @@ def bind_args(
                 diags.append(error("duplicate-argument", f"`{a.key}` is given twice", use.span))
                 return None
             bound[a.key] = a.value
-    from sctc.analyze.plausible import implausible
+    from sctc.frontend.analyze.plausible import implausible
     from sctc.ir import units as U
 
     for p in block.params:

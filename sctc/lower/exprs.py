@@ -7,9 +7,9 @@ from typing import cast
 
 from sctc import ir
 from sctc.diagnostics import Diagnostic, error, warning
+from sctc.frontend.parse import ast as A
 from sctc.ir import units as U
 from sctc.lower.scope import AXES, DOF_ALIASES, ResolveError, Scope
-from sctc.parse import ast as A
 
 Dim = U.Dim
 Typed = tuple[ir.Expr, "Dim | None"]  # None: a bare number, compatible with any dimension

@@ -7,11 +7,11 @@ from typing import cast
 
 from sctc import ir
 from sctc.diagnostics import did_you_mean, error
+from sctc.frontend.parse import ast as A
 from sctc.ir import units as U
 from sctc.lower.exprs import span_of
 from sctc.lower.scope import ResolveError
 from sctc.lower.state import LoweringState, Vec3
-from sctc.parse import ast as A
 
 
 class MappingLowering(LoweringState):

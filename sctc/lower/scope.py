@@ -7,8 +7,8 @@ from dataclasses import dataclass, field
 from sctc import ir
 from sctc.diagnostics import Diagnostic, did_you_mean, error
 from sctc.errors import SctcError
+from sctc.frontend.parse import ast as A
 from sctc.objects.db import ObjectDB, Property
-from sctc.parse import ast as A
 
 DOF_ALIASES = {
     "x": "x",

@@ -6,8 +6,9 @@ import dataclasses
 import hashlib
 
 from sctc import ir
-from sctc.analyze.plausible import implausible
 from sctc.diagnostics import Diagnostic, did_you_mean, error, warning
+from sctc.frontend.analyze.plausible import implausible
+from sctc.frontend.parse import ast as A
 from sctc.ir import units as U
 from sctc.lower.constraints import ConstraintLowering
 from sctc.lower.controller import KEEP_HAND, ControllerLowering
@@ -16,7 +17,6 @@ from sctc.lower.exprs import ExprLowerer, quantity, span_of
 from sctc.lower.mappings import MappingLowering
 from sctc.lower.scope import WORLD, ResolveError, Role, Scope
 from sctc.objects.db import ObjectDB
-from sctc.parse import ast as A
 
 
 def _written_unit(e: A.Expr) -> str | None:

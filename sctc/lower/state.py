@@ -5,10 +5,10 @@
 from __future__ import annotations
 
 from sctc.diagnostics import Diagnostic, error
+from sctc.frontend.parse import ast as A
 from sctc.ir import units as U
 from sctc.lower.exprs import ExprLowerer, span_of
 from sctc.lower.scope import ResolveError, Scope
-from sctc.parse import ast as A
 
 Vec3 = tuple[float, float, float]  # x, y, z (or roll, pitch, yaw)
 

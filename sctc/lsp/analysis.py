@@ -9,8 +9,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from sctc.diagnostics import Diagnostic
+from sctc.frontend.parse import ast as A
 from sctc.ir import units as U
-from sctc.parse import ast as A
 
 _WORD = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*)*")
 _QUANTITY = re.compile(r"(-?\d+(?:\.\d+)?(?:[eE]-?\d+)?)\s*([A-Za-z]+(?:\*[A-Za-z]+|/[A-Za-z]+)*)")
@@ -96,7 +96,7 @@ class Document:
 
 def analyse(path: str, text: str, extra_roots: tuple[str, ...] = ()) -> Document:
     """Check ``text`` as the contents of ``path`` (unsaved edits win over the disk)."""
-    from sctc.frontend import check_file
+    from sctc.verify import check_file
 
     res = check_file(path, overrides={str(Path(path).resolve()): text}, extra_roots=extra_roots)
     mods = res.program.modules if res.program is not None else ()
@@ -263,7 +263,7 @@ def completions(doc: Document, line: int, column: int) -> list[tuple[str, str]]:
 
 def formatted(doc: Document) -> str | None:
     """The document as ``sctc fmt`` writes it, or None if it does not parse."""
-    from sctc.fmt import format_module
+    from sctc.frontend.fmt import format_module
 
     broken = any(d.is_error and d.code.startswith("syntax") for d in doc.diagnostics)
     if doc.module is None or broken:

@@ -17,10 +17,10 @@ from sctc.episode import Command, Episode, EpisodeError
 from sctc.episode.override import BaseOverride
 from sctc.episode.perception import pose_matrix
 from sctc.episode.start import start_at_home
-from sctc.frontend import check_file
 from sctc.tablet.state import TabletState
 from sctc.tablet.tasks import TaskEntry
 from sctc.tablet.words import phase_words, subject
+from sctc.verify import check_file
 
 
 class IdleRobot:

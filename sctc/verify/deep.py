@@ -10,7 +10,8 @@ from __future__ import annotations
 import math
 
 from sctc import describe, ir
-from sctc.analyze.guards import (
+from sctc.diagnostics import Diagnostic, error, warning
+from sctc.frontend.analyze.guards import (
     Atom,
     Interval,
     bound_atoms,
@@ -21,7 +22,6 @@ from sctc.analyze.guards import (
     phase_bounds,
     term_sat,
 )
-from sctc.diagnostics import Diagnostic, error, warning
 
 MAX_CYCLE = 6
 

@@ -25,8 +25,8 @@ import casadi as ca
 import numpy as np
 
 from sctc import describe, ir
-from sctc.analyze.guards import dnf
 from sctc.diagnostics import Diagnostic, error, warning
+from sctc.frontend.analyze.guards import dnf
 from sctc.verify.axes import dead_axes
 from sctc.verify.reach import _arm_model, _ik_pose, arm_fk, arm_reach, joint_reachable
 

@@ -11,10 +11,10 @@ import numpy as np
 from sctc.control.parking import goal_errors
 from sctc.episode import Command, run_episode
 from sctc.episode.tasks import task_for_world
-from sctc.frontend import check_file
 from sctc.objects.binding import bind_roles
 from sctc.objects.db import load_db
 from sctc.objects.world import load_world
+from sctc.verify import check_file
 
 SKILL = """\
 skill line_up(doorway: doorway)

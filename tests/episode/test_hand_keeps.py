@@ -5,11 +5,11 @@ from __future__ import annotations
 
 from sctc.episode import Command, run_episode
 from sctc.episode.tasks import task_for_world
-from sctc.frontend import check_file
 from sctc.objects.binding import bind_roles
 from sctc.objects.db import load_db
 from sctc.objects.world import load_world
 from sctc.sim import is_grasped
+from sctc.verify import check_file
 
 SKILL = """\
 skill carry_then_let_go(cup: bottle in hand)

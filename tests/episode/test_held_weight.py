@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from sctc.episode import Command, run_episode
 from sctc.episode.tasks import task_for_world
-from sctc.frontend import check_file
 from sctc.objects.binding import bind_roles
 from sctc.objects.db import load_db
 from sctc.objects.world import load_world
+from sctc.verify import check_file
 
 # The thermos (0.9 kg with its water: about 9 N) lifted off the table and held still under
 # a 6 N threshold: the observer reads its weight, which is no contact.

@@ -70,8 +70,8 @@ def test_the_bundled_worlds_start_clear_of_the_user(world):
 def test_the_arm_is_stopped_at_the_keep_out_and_slow_near_the_face(tmp_path):
     from sctc.episode import run_episode
     from sctc.episode.tasks import task_for_world
-    from sctc.frontend import check_file
     from sctc.users import make_user
+    from sctc.verify import check_file
 
     skill = check_file(_write(tmp_path, "touch_face.sct", PROBE)).skill
     world = _write(tmp_path, "near.yaml", NEAR)

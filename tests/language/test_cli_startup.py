@@ -193,7 +193,7 @@ def test_arm_reach_is_the_controllers_robot_model():
 
 def test_compile_without_profiles_differs_only_in_the_profiles():
     from sctc.codegen import compile_skill
-    from sctc.frontend import check_file
+    from sctc.verify import check_file
 
     skill = check_file(SKILL, run_lint=False).skill
     full, bare = compile_skill(skill), compile_skill(skill, profiles=False)

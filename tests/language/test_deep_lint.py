@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from sctc.frontend import check_file
 from sctc.paths import skills_dir
+from sctc.verify import check_file
 
 DEEP = Path(__file__).resolve().parents[1] / "fixtures" / "deep"
 FILES = sorted(DEEP.glob("*.sct"))

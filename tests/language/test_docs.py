@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from sctc.frontend import check_file
+from sctc.verify import check_file
 
 DOCS = Path(__file__).resolve().parents[2] / "docs"
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import textwrap
 
-from sctc.frontend import check_file
+from sctc.verify import check_file
 
 SKILL = """\
 skill bring(cup: container in hand)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from sctc.frontend import check_file
+from sctc.verify import check_file
 
 FIXTURES = Path(__file__).resolve().parents[1] / "fixtures"
 EXPECT = re.compile(rb"#\s*expect:\s*([a-z0-9-]+)\s+at\s+(\d+|any)")

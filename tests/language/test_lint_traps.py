@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from sctc.frontend import check_file
+from sctc.verify import check_file
 
 AUTO = """\
 import "lib/motion.sct"

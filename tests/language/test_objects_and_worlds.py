@@ -10,10 +10,10 @@ from pathlib import Path
 
 import pytest
 
-from sctc.frontend import check_file
 from sctc.objects.db import load_db_checked, parse_quantity
 from sctc.objects.world import load_world, scene_objects
 from sctc.paths import skills_dir
+from sctc.verify import check_file
 
 CUP_CLASSES = """\
 tea_cup:

@@ -7,8 +7,8 @@ from pathlib import Path
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from sctc.frontend import check_file
 from sctc.paths import skills_dir
+from sctc.verify import check_file
 
 POUR = (skills_dir() / "pour_water.sct").read_bytes()
 SETTINGS = settings(

@@ -8,13 +8,13 @@ from pathlib import Path
 import pytest
 
 from sctc import ir
-from sctc.analyze.program import load_module
-from sctc.fmt import format_module, strip_spans
-from sctc.frontend import check_file
-from sctc.parse import parse_text
+from sctc.frontend.analyze.program import load_module
+from sctc.frontend.fmt import format_module, strip_spans
+from sctc.frontend.parse import parse_text
+from sctc.frontend.yamlskill import parse_yaml_text
+from sctc.frontend.yamlskill.exporter import to_yaml
 from sctc.paths import skills_dir
-from sctc.yamlskill import parse_yaml_text
-from sctc.yamlskill.exporter import to_yaml
+from sctc.verify import check_file
 
 ROOT = Path(__file__).resolve().parents[2]
 SCT_FILES = sorted(skills_dir().rglob("*.sct")) + sorted(

@@ -126,7 +126,7 @@ def test_a_live_session(client, tmp_path):
         assert d["code"] == "unknown-phase" and d["severity"] == 1
         assert d["range"]["start"]["line"] == row
         # the CLI's span, exactly (sctc lint prints it as file:line:col)
-        from sctc.frontend import check_file
+        from sctc.verify import check_file
 
         (cli,) = check_file(path, overrides={str(path.resolve()): bad}).diagnostics
         assert (cli.code, cli.span.line - 1, cli.span.column - 1) == (

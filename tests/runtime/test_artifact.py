@@ -35,7 +35,7 @@ out = []
 for u in trace:
     r = b.step(u)
     out.append([r.phase, r.target_pose.ravel().tolist()])
-assert "lark" not in sys.modules and "sctc.parse" not in sys.modules
+assert "lark" not in sys.modules and "sctc.frontend.parse" not in sys.modules
 print(json.dumps(out))
 """
 

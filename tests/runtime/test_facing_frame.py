@@ -7,9 +7,9 @@ from __future__ import annotations
 import numpy as np
 
 from sctc.codegen import compile_skill
-from sctc.frontend import check_file
 from sctc.objects.nominal import default_world
 from sctc.runtime import World, bind
+from sctc.verify import check_file
 
 SKILL = """skill s(grasped: bottle in hand, target: container)
   frame tip_goal = grasped.tip facing target.opening{suffix}

@@ -7,12 +7,12 @@ from __future__ import annotations
 import numpy as np
 
 from sctc.codegen import compile_skill
-from sctc.frontend import check_file
 from sctc.geometry.spatial import euler_pose, inv
 from sctc.paths import skills_dir
 from sctc.runtime import UserInput, World, bind
 from sctc.runtime.mapping import phase_mapping
 from sctc.users.observation import Observation
+from sctc.verify import check_file
 
 _COMPILED: dict = {}
 

@@ -8,11 +8,11 @@ from pathlib import Path
 from sctc import ir
 from sctc.codegen.goals import _dnf, phase_exits, steps_to_success
 from sctc.episode.episode import Episode
-from sctc.frontend import check_file
 from sctc.objects.db import load_db
 from sctc.paths import skills_dir
 from sctc.users import make_user
 from sctc.users.goal import GoalIntent
+from sctc.verify import check_file
 
 
 def test_exits_of_the_drawer_skill():

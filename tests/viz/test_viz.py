@@ -12,8 +12,8 @@ from pathlib import Path
 
 import pytest
 
-from sctc.frontend import check_file
 from sctc.paths import skills_dir
+from sctc.verify import check_file
 from sctc.viz import build_graph, to_dot, to_html, to_mermaid, to_svg_builtin
 
 SKILLS = sorted(skills_dir().glob("*.sct"))

@@ -19,7 +19,7 @@ from typing import TypedDict, Unpack
 import mujoco
 import numpy as np
 
-from sctc.objects.models import Builder, Param, register
+from sctc.objects.models.registry import Builder, Param, register
 
 BOX = mujoco.mjtGeom.mjGEOM_BOX
 CYLINDER = mujoco.mjtGeom.mjGEOM_CYLINDER

@@ -11,7 +11,6 @@ from collections.abc import Mapping
 
 import mujoco
 
-from sctc.objects.models import Builder, Param, register
 from sctc.objects.models.containers import (
     BOX,
     CAPSULE,
@@ -21,6 +20,7 @@ from sctc.objects.models.containers import (
     GeomAttrs,
     add_geom,
 )
+from sctc.objects.models.registry import Builder, Param, register
 
 WALL = (0.9, 0.9, 0.88, 1.0)
 LEAF = (0.6, 0.45, 0.3, 1.0)

@@ -12,7 +12,6 @@ from collections.abc import Mapping
 
 import mujoco
 
-from sctc.objects.models import Builder, Param, register
 from sctc.objects.models.containers import (
     BOX,
     CAPSULE,
@@ -22,6 +21,7 @@ from sctc.objects.models.containers import (
     GeomAttrs,
     add_geom,
 )
+from sctc.objects.models.registry import Builder, Param, register
 
 WOOD = (0.55, 0.4, 0.25, 1.0)
 CARCASS = (0.85, 0.82, 0.75, 1.0)

@@ -11,7 +11,6 @@ from collections.abc import Mapping
 
 import mujoco
 
-from sctc.objects.models import Builder, Param, register
 from sctc.objects.models.containers import (
     BOX,
     CAPSULE,
@@ -22,6 +21,7 @@ from sctc.objects.models.containers import (
     add_geom,
     set_mass,
 )
+from sctc.objects.models.registry import Builder, Param, register
 
 X_AXIS_QUAT = (0.70710678, 0.0, 0.70710678, 0.0)  # a capsule's axis (z) along x
 

@@ -1,4 +1,4 @@
-"""Lark parse tree -> skill AST (``sctc.parse.ast``), keeping source spans."""
+"""Lark parse tree -> skill AST (``sctc.frontend.parse.ast``), keeping source spans."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ from typing import Any
 
 from lark import Token, Transformer, v_args
 
-import sctc.parse.ast as A
+import sctc.frontend.parse.ast as A
 from sctc.errors import SctcError
 from sctc.ir import Span
 

@@ -7,12 +7,12 @@ from __future__ import annotations
 from pathlib import Path
 
 from sctc.diagnostics import did_you_mean
-from sctc.located_yaml import LV
-from sctc.parse import ast as A
-from sctc.yamlskill.blocks import Blocks
-from sctc.yamlskill.values import (
+from sctc.frontend.parse import ast as A
+from sctc.frontend.yamlskill.blocks import Blocks
+from sctc.frontend.yamlskill.values import (
     _fail,
 )
+from sctc.located_yaml import LV
 
 LISTING_KEYS = {"input_mapping", "active_constraints"}
 

@@ -9,9 +9,9 @@ from typing import NoReturn
 
 from sctc.diagnostics import Diagnostic, error
 from sctc.errors import SctcError
+from sctc.frontend.parse import ast as A
 from sctc.ir import Span
 from sctc.located_yaml import LV
-from sctc.parse import ast as A
 
 DOF_UNITS = {"x": "m", "y": "m", "z": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
 BUILTIN = ("wheelchair", "world", "ee")
@@ -60,7 +60,7 @@ def _show(x: object) -> str:
 
 def _sct_expr(v: LV) -> A.Expr:
     """A string in .sct expression syntax, e.g. ``"20 cm"`` or ``"distance(a, b, xy)"``."""
-    from sctc.parse import parse_text
+    from sctc.frontend.parse import parse_text
 
     text = f"skill _s()\n  phase _p initial\n    constrain {v.value} = 0\n"
     m, d = parse_text(text, v.span.path)
@@ -73,7 +73,7 @@ def _sct_expr(v: LV) -> A.Expr:
 
 
 def _sct_stmt(v: LV, prefix: str = "") -> A.Stmt:
-    from sctc.parse import parse_text
+    from sctc.frontend.parse import parse_text
 
     if not isinstance(v.value, str) or "\n" in v.value:
         _fail("yaml-type", "expected one statement as a string", v.span)

@@ -1,4 +1,5 @@
-"""The front end in one call: read, parse, resolve imports, lower to IR, lint."""
+"""A skill file checked in one call: the front end (``sctc.frontend.check``), lowering to
+the IR, the lint, the deep lint and, on request, the geometric lint."""
 
 from __future__ import annotations
 
@@ -6,10 +7,11 @@ from pathlib import Path
 from typing import NamedTuple
 
 from sctc import ir
-from sctc.analyze.lint import check_block_names, lint
-from sctc.analyze.plausible import check_plausible
-from sctc.analyze.program import Program, load_program
 from sctc.diagnostics import Diagnostic, error, sort_key
+from sctc.frontend import check as front_end
+from sctc.frontend.analyze.lint import check_block_names, lint
+from sctc.frontend.analyze.plausible import check_plausible
+from sctc.frontend.analyze.program import Program
 from sctc.ir import units as U
 from sctc.lower.skill import lower_skill
 from sctc.objects.db import ObjectDB, load_db_checked
@@ -17,7 +19,7 @@ from sctc.verify.deep import deep_lint
 
 
 class CheckResult(NamedTuple):
-    """What the front end made of a file: the IR (None on errors), diagnostics, sources."""
+    """What the checks made of a file: the IR (None on errors), diagnostics, sources."""
 
     skill: ir.Skill | None
     diagnostics: list[Diagnostic]
@@ -30,17 +32,6 @@ class CheckResult(NamedTuple):
         if any(d.is_error for d in self.diagnostics):
             return False
         return self.skill is not None or bool(self.program and self.program.root.blocks)
-
-
-def _raw_sources(path: str | Path) -> dict[str, str]:
-    """The file's text for showing the caret line, even when it could not be decoded."""
-    try:
-        p = Path(path)
-        if p.is_file() and p.stat().st_size <= 2_000_000:
-            return {str(p): p.read_bytes().decode("utf-8", errors="replace")}
-    except OSError:
-        pass
-    return {}
 
 
 def _geometry(path, db, skill: ir.Skill, extra_roots) -> list[Diagnostic]:
@@ -111,14 +102,11 @@ def check_file(
     db_diags: list[Diagnostic] = []
     if db is None:  # the classes on the search path; a broken class file is a diagnostic
         db, db_diags = load_db_checked()
-    program, diags = load_program(path, extra_roots, overrides)
-    diags = db_diags + diags
+    fe = front_end(path, extra_roots, overrides)
+    program, diags = fe.program, db_diags + fe.diagnostics
     if program is None:
-        raw = _raw_sources(path)
-        if overrides and str(Path(path).resolve()) in overrides:
-            raw = {str(path): overrides[str(Path(path).resolve())]}
-        return CheckResult(None, _dedupe(diags), raw, None)
-    sources = program.source_map
+        return CheckResult(None, _dedupe(diags), fe.sources, None)
+    sources = fe.sources
     root = program.root
     if not root.skills:
         if root.blocks and run_lint:

@@ -2,20 +2,21 @@
 
 See docs/yaml.md for the format. Numbers in YAML are SI ([m], [rad], [s], [N]); the
 importer attaches those units so that a converted ``.sct`` file reads the same. The two
-dialects are :mod:`sctc.yamlskill.listing` and :mod:`sctc.yamlskill.skill_file`; the blocks
-they share are :mod:`sctc.yamlskill.blocks`, the values :mod:`sctc.yamlskill.values`.
+dialects are :mod:`sctc.frontend.yamlskill.listing` and
+:mod:`sctc.frontend.yamlskill.skill_file`; the blocks they share are
+:mod:`sctc.frontend.yamlskill.blocks`, the values :mod:`sctc.frontend.yamlskill.values`.
 """
 
 from __future__ import annotations
 
 from sctc.diagnostics import Diagnostic, error
+from sctc.frontend.parse import ast as A
+from sctc.frontend.yamlskill.listing import ListingImporter, is_listing
+from sctc.frontend.yamlskill.skill_file import SkillImporter
+from sctc.frontend.yamlskill.values import ImportFailed
 from sctc.ir import Span
 from sctc.located_yaml import YamlError, load_located
 from sctc.objects.db import ObjectDB, load_db
-from sctc.parse import ast as A
-from sctc.yamlskill.listing import ListingImporter, is_listing
-from sctc.yamlskill.skill_file import SkillImporter
-from sctc.yamlskill.values import ImportFailed
 
 
 def parse_yaml_text(

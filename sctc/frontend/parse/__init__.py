@@ -14,11 +14,11 @@ from lark.exceptions import (
 from lark.indenter import DedentError
 
 from sctc.diagnostics import Diagnostic, error
+from sctc.frontend.parse import ast
+from sctc.frontend.parse.build import AstBuilder, BuildError
+from sctc.frontend.parse.errors import SYNTAX_EXAMPLES
+from sctc.frontend.parse.grammar import parser
 from sctc.ir import Span
-from sctc.parse import ast
-from sctc.parse.build import AstBuilder, BuildError
-from sctc.parse.errors import SYNTAX_EXAMPLES
-from sctc.parse.grammar import parser
 
 MAX_NESTING = 64  # brackets and `not`s deep; real skills use fewer than 5
 

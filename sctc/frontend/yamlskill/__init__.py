@@ -1,5 +1,5 @@
 """The paper's YAML skill format: import to the AST and export back (docs/yaml.md)."""
 
-from sctc.yamlskill.importer import parse_yaml_text
+from sctc.frontend.yamlskill.importer import parse_yaml_text
 
 __all__ = ["parse_yaml_text"]

@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import yaml
 
-from sctc import fmt
 from sctc.errors import SctcError
+from sctc.frontend import fmt
+from sctc.frontend.parse import ast as A
 from sctc.ir import DOFS
 from sctc.ir import units as U
-from sctc.parse import ast as A
 
 
 class ExportError(SctcError, ValueError):

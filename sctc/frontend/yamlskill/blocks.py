@@ -1,16 +1,13 @@
 """The blocks of a skill in the paper's YAML (its Listings 1 and 2): input mappings,
 active constraints with their softness, manifolds, auxiliary functions, guards and
 controller settings, each to the skill AST with the units attached. Both dialects use them
-(:mod:`sctc.yamlskill.listing`, :mod:`sctc.yamlskill.skill_file`)."""
+(:mod:`sctc.frontend.yamlskill.listing`, :mod:`sctc.frontend.yamlskill.skill_file`)."""
 
 from __future__ import annotations
 
 from sctc.diagnostics import did_you_mean
-from sctc.ir import DOFS, Span
-from sctc.located_yaml import LV
-from sctc.objects.db import ObjectDB
-from sctc.parse import ast as A
-from sctc.yamlskill.values import (
+from sctc.frontend.parse import ast as A
+from sctc.frontend.yamlskill.values import (
     BUILTIN,
     DOF_UNITS,
     _channel,
@@ -23,6 +20,9 @@ from sctc.yamlskill.values import (
     _show,
     _six,
 )
+from sctc.ir import DOFS, Span
+from sctc.located_yaml import LV
+from sctc.objects.db import ObjectDB
 
 
 class Blocks:

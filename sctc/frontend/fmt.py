@@ -6,7 +6,7 @@ refuses (with a diagnostic) to rewrite files with comments elsewhere unless ``--
 
 from __future__ import annotations
 
-from sctc.parse import ast as A
+from sctc.frontend.parse import ast as A
 
 INDENT = "  "
 _PREC = {"+": 1, "-": 1, "*": 2, "/": 2}

@@ -4,10 +4,9 @@
 from __future__ import annotations
 
 from sctc.diagnostics import did_you_mean
-from sctc.located_yaml import LV
-from sctc.parse import ast as A
-from sctc.yamlskill.blocks import Blocks
-from sctc.yamlskill.values import (
+from sctc.frontend.parse import ast as A
+from sctc.frontend.yamlskill.blocks import Blocks
+from sctc.frontend.yamlskill.values import (
     DOF_UNITS,
     _channel,
     _fail,
@@ -15,6 +14,7 @@ from sctc.yamlskill.values import (
     _num,
     _sct_stmt,
 )
+from sctc.located_yaml import LV
 
 SKILL_KEYS = {
     "skill",

@@ -9,7 +9,7 @@ from collections.abc import Iterable
 
 from sctc import ir
 from sctc.diagnostics import Diagnostic, error, warning
-from sctc.parse import ast as A
+from sctc.frontend.parse import ast as A
 
 
 def reachable(skill: ir.Skill) -> set[str]:

@@ -9,11 +9,11 @@ from functools import lru_cache
 from pathlib import Path
 
 from sctc.diagnostics import Diagnostic, did_you_mean, error
+from sctc.frontend.parse import ast as A
+from sctc.frontend.parse import parse_text
+from sctc.frontend.source import decode, read
 from sctc.ir import Span
-from sctc.parse import ast as A
-from sctc.parse import parse_text
 from sctc.paths import skills_dir
-from sctc.source import decode, read
 
 MAX_IMPORTS = 200
 
@@ -96,7 +96,7 @@ def resolve_import(
 def _parse_cached(text: str, path: str, yaml_kind: bool) -> tuple[A.Module | None, tuple]:
     """Parsing is a pure function of (text, path): library files are parsed once a process."""
     if yaml_kind:
-        from sctc.yamlskill import parse_yaml_text
+        from sctc.frontend.yamlskill import parse_yaml_text
 
         module, d = parse_yaml_text(text, path)
     else:
