@@ -6,14 +6,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sctc import frontend  # noqa: E402
+from sctc import verify  # noqa: E402
 from sctc.paths import skills_dir
 
 SKILLS = sorted(p.name for p in skills_dir().glob("*.sct"))
 
 
 def _load(name):
-    r = frontend.check_file(skills_dir() / name)
+    r = verify.check_file(skills_dir() / name)
     assert r.skill is not None, f"{name} does not compile: {r.diagnostics}"
     return r.skill
 
