@@ -224,7 +224,7 @@ class ExprLowerer:
                         error("bad-call", f"weights needs {len(dofs)} numbers", span_of(w))
                     )
                 weights = tuple(self.constant(x, None, "a weight") for x in w.items)
-            frame = self.scope.frame_only(cast(A.Ref, kw["in"])) if "in" in kw else None
+            frame = self.scope.frame_arg(kw["in"], "`in =`", c.span) if "in" in kw else None
             dim = (
                 U.LENGTH
                 if all(d in ir.POSITION_DOFS for d in dofs)

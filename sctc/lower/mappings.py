@@ -120,7 +120,7 @@ class MappingLowering(LoweringState):
         ks += [0.0] * (3 - len(ks))
         scaling = cast(Vec3, tuple(k if ch else 0.0 for k, ch in zip(ks, chans)))
         input_frame = (
-            self.scope.frame_only(cast(A.Ref, kw["in"]))
+            self.scope.frame_arg(kw["in"], "`in =`", c.span)
             if "in" in kw
             else self.scope.role_frame("wheelchair", "origin", c.span)
         )

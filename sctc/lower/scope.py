@@ -186,6 +186,20 @@ class Scope:
         frame, rest = self.frame(ref, allow_rest=0)
         return frame
 
+    def frame_arg(self, value: A.Expr, what: str, span: ir.Span) -> ir.FrameExpr:
+        """The frame an argument names (``in = wheelchair.origin``); a number or an
+        expression there is an error at ``span`` (the argument's, or its call's)."""
+        if not isinstance(value, A.Ref):
+            raise ResolveError(
+                error(
+                    "bad-call",
+                    f"{what} takes a frame",
+                    getattr(value, "span", None) or span,
+                    "name one, for example `in = wheelchair.origin`",
+                )
+            )
+        return self.frame_only(value)
+
     def frame_dof(self, ref: A.Ref) -> tuple[ir.FrameExpr, str]:
         frame, rest = self.frame(ref)
         if not rest:
