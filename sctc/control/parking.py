@@ -22,6 +22,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from sctc.geometry.spatial import yaw_of
+
 
 @dataclass(frozen=True)
 class ParkingConfig:
@@ -54,10 +56,10 @@ def _wrap(a: float) -> float:
 
 def goal_errors(H_chair: np.ndarray, H_goal: np.ndarray) -> tuple[float, float, float]:
     """The chair's origin [m] and heading [rad] in the goal's floor frame."""
-    yaw_g = math.atan2(H_goal[1, 0], H_goal[0, 0])
+    yaw_g = yaw_of(H_goal)
     c, s = math.cos(yaw_g), math.sin(yaw_g)
     dx, dy = H_chair[0, 3] - H_goal[0, 3], H_chair[1, 3] - H_goal[1, 3]
-    yaw = math.atan2(H_chair[1, 0], H_chair[0, 0])
+    yaw = yaw_of(H_chair)
     return c * dx + s * dy, -s * dx + c * dy, _wrap(yaw - yaw_g)
 
 

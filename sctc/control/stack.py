@@ -33,6 +33,7 @@ from sctc.control.impedance import ImpedanceConfig, ImpedanceGains
 from sctc.control.interpolator import InterpolatorLimits
 from sctc.control.safety import SafetyMonitor
 from sctc.control.whole_body import BaseCommand, WholeBodyConfig, box_lever
+from sctc.geometry.spatial import yaw_of
 from sctc.ir import ControllerParams
 from sctc.robot import ARM_HOME, HAND_ACTUATED, ROBOT_JOINTS
 from sctc.robot.state import RobotState
@@ -290,7 +291,7 @@ class ControllerStack:
         if b.enabled and b.hold_heading:
             if self._heading is None:
                 Hc = state.H_chair
-                self._heading = math.atan2(Hc[1, 0], Hc[0, 0])
+                self._heading = yaw_of(Hc)
                 a[12][_HEADING] = self._heading
         else:
             self._heading = None

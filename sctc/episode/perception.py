@@ -8,6 +8,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from sctc.geometry.spatial import exp3
 from sctc.ir import Pose
 from sctc.objects.db import ObjectDB
 
@@ -43,12 +44,6 @@ def frame_offset(db: ObjectDB, cls: str, frame: str) -> np.ndarray:
     return pose_matrix(spec.offset)
 
 
-def rotation(axis: np.ndarray, angle: float) -> np.ndarray:
-    """Rotation matrix about unit ``axis`` by ``angle`` [rad] (Rodrigues)."""
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    return np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
-
-
 def pose_errors(
     roles: tuple[str, ...], position_m: float, angle_rad: float, seed: int
 ) -> dict[str, np.ndarray]:
@@ -61,7 +56,7 @@ def pose_errors(
         d = rng.normal(size=3)
         a = rng.normal(size=3)
         E = np.eye(4)
-        E[:3, :3] = rotation(a / np.linalg.norm(a), angle_rad)
+        E[:3, :3] = exp3(a / np.linalg.norm(a) * angle_rad)
         E[:3, 3] = position_m * d / np.linalg.norm(d)
         out[r] = E
     return out

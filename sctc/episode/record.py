@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from sctc.geometry.spatial import rpy
+from sctc.geometry.spatial import rpy, yaw_of
 
 LOG_COLUMNS: tuple[str, ...] = (
     "t",
@@ -58,7 +57,7 @@ class Recorder:
         for key, H in (("target", H_tar), ("ipol", H_cmd), ("meas", H_tcp)):
             r[f"{key}_pos"].append(H[:3, 3].copy())
             r[f"{key}_rpy"].append(tuple(rpy(H[:3, :3]).tolist()))
-        r["base"].append((H_chair[0, 3], H_chair[1, 3], math.atan2(H_chair[1, 0], H_chair[0, 0])))
+        r["base"].append((H_chair[0, 3], H_chair[1, 3], yaw_of(H_chair)))
         r["wrench"].append(np.asarray(wrench, dtype=float).copy())
         r["mode"].append(mode)
         r["liquid_in_target"].append(liquid)

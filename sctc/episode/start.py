@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 
 import mujoco
@@ -11,6 +10,7 @@ import numpy as np
 from sctc.control import ControllerStack, RobotModel
 from sctc.control.ik import solve_ik
 from sctc.errors import SctcError
+from sctc.geometry.spatial import yaw_of
 from sctc.ir import ControllerParams, HandCommand
 from sctc.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS
 from sctc.sim import Simulation, is_grasped, load_scene
@@ -77,7 +77,7 @@ def _chair_q(placements: Mapping[str, np.ndarray]) -> np.ndarray:
     if H is None:
         return np.zeros(3)
     H = np.asarray(H, dtype=float)
-    return np.array([H[0, 3], H[1, 3], math.atan2(H[1, 0], H[0, 0])])
+    return np.array([H[0, 3], H[1, 3], yaw_of(H)])
 
 
 def _clear_of_user(scene, placements: Mapping[str, np.ndarray]):

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
+from sctc.geometry.spatial import yaw_of
 from sctc.paths import scene_path
 from sctc.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS
 from sctc.sim.build import SceneSource, build_into
@@ -109,7 +109,7 @@ def load_scene(
         data.qpos[index.qpos[:3]] = (
             chair[0, 3],
             chair[1, 3],
-            math.atan2(chair[1, 0], chair[0, 0]),
+            yaw_of(chair),
         )
     mujoco.mj_forward(model, data)
     instances = tuple(

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from sctc.episode import Episode
+from sctc.geometry.spatial import yaw_of
 from sctc.sim import is_grasped
 
 if TYPE_CHECKING:
@@ -46,7 +47,7 @@ def snapshot(tb: Tablet) -> dict:
     snap["chair"] = [
         round(float(H[0, 3]), 3),
         round(float(H[1, 3]), 3),
-        round(math.degrees(math.atan2(H[1, 0], H[0, 0])), 1),
+        round(math.degrees(yaw_of(H)), 1),
     ]
     raw, trig = tb.last_input
     snap["channels"] = [round(float(c), 3) for c in raw]  # the user's signals
@@ -154,7 +155,7 @@ def _constraint_lines(ep: Episode, cache: dict) -> list[list[list[float]]]:
 
 def _pose_json(H: np.ndarray) -> dict:
     R = H[:3, :3]
-    yaw = math.atan2(R[1, 0], R[0, 0])
+    yaw = yaw_of(R)
     pitch = math.asin(max(-1.0, min(1.0, -R[2, 0])))
     roll = math.atan2(R[2, 1], R[2, 2])
     return {
