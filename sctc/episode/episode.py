@@ -21,7 +21,7 @@ import numpy as np
 from sctc.control.parking import Parking
 from sctc.episode.compiled import CompiledCycles
 from sctc.episode.config import EpisodeConfig, episode_config
-from sctc.episode.exchange import Exchange, _checked
+from sctc.episode.exchange import Exchange, checked_command
 from sctc.episode.grasp_sense import GraspSense
 from sctc.episode.manual import MODES, ManualControl, from_skill
 from sctc.episode.override import DRIVE_ACCEL, BaseOverride
@@ -305,7 +305,7 @@ class Episode(CompiledCycles, Exchange, Watches):
                 rec.event(t, "gave_up", self.phase, "the user stopped trying")
                 self.stop("gave_up")
                 return
-            self._ch, self._trigger, bad = _checked(self.cmd)
+            self._ch, self._trigger, bad = checked_command(self.cmd)
             if bad != self._rejected:
                 if bad:  # a non-finite channel or trigger: hold, never a press or a lurch
                     rec.event(t, "input_rejected", self.phase, bad)

@@ -22,7 +22,7 @@ from sctc.runtime.mapping import phase_mapping
 from sctc.users.observation import Command, Observation
 
 
-def _checked(cmd: Command) -> tuple[tuple[float, ...], bool, str]:
+def checked_command(cmd: Command) -> tuple[tuple[float, ...], bool, str]:
     """A user's command as the episode uses it: channels clipped to [-1, 1] and a 0/1
     trigger, or, if any channel or the trigger is not a finite number (NaN, inf, garbage),
     zero channels and no press, with the reason."""
