@@ -58,12 +58,19 @@ class JointLimitWatch:
     def update(self, qpos: np.ndarray) -> tuple[list[AtLimit], list[AtLimit]]:
         """The joints that reached a stop and those that left one since the last call."""
         q = qpos[self._adr]
+        lo, hi = self._lo, self._hi
         if not self._at and bool(
-            ((q > self._lo + RELEASE) & (q < self._hi - RELEASE)).all()
+            ((q > lo + RELEASE) & (q < hi - RELEASE)).all()
         ):  # the common case: nowhere near a stop, nor at one before
             return [], []
-        now = {a.joint: a for a in self.at_limit(qpos)}
-        held = {a.joint for a in self.at_limit(qpos, RELEASE)}
+        # at_limit's two tests, in one pass: within MARGIN of a stop now, within RELEASE held
+        low = q <= lo + MARGIN
+        now = {}
+        for i in np.flatnonzero(low | (q >= hi - MARGIN)).tolist():
+            side, lim = ("lower", lo[i]) if low[i] else ("upper", hi[i])
+            now[self._names[i]] = AtLimit(self._names[i], side, float(lim))
+        near = (q <= lo + RELEASE) | (q >= hi - RELEASE)
+        held = {self._names[i] for i in np.flatnonzero(near).tolist()}
         reached = [a for j, a in now.items() if j not in self._at]
         left = [a for j, a in self._at.items() if j not in held]
         for a in reached:
