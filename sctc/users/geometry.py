@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 
 import numpy as np
@@ -53,15 +54,23 @@ def channels_for(
     M = np.asarray(mapping, dtype=float)
     if M.ndim != 2 or M.shape[0] != 6:
         raise ValueError(f"mapping must be 6 x n_channels, got shape {M.shape}")
-    W = np.array([1.0, 1.0, 1.0, rot_weight, rot_weight, rot_weight])
+    W = _weights(rot_weight)
     # singular values under ``rcond`` of the largest are dropped: nearly parallel columns (as
     # normalized_scalar mappings make) must not trade huge opposite inputs for tiny gains
     c, *_ = np.linalg.lstsq(W[:, None] * M, W * np.asarray(twist, dtype=float), rcond=rcond)
     c = np.where(np.abs(M).sum(axis=0) > 1e-12, c, 0.0)
-    peak = float(np.max(np.abs(c), initial=0.0))
+    peak = float(np.abs(c).max()) if c.size else 0.0
     if peak > 1.0:
         c = c / peak
     return c
+
+
+@functools.lru_cache(maxsize=8)
+def _weights(rot_weight: float) -> np.ndarray:
+    """The rows' weights of :func:`channels_for` (read-only: shared between calls)."""
+    W = np.array([1.0, 1.0, 1.0, rot_weight, rot_weight, rot_weight])
+    W.flags.writeable = False
+    return W
 
 
 def saturate(v: np.ndarray, vmax: float) -> np.ndarray:
