@@ -169,4 +169,9 @@ def test_bench_quick_episodes_run_the_compiled_cycle():
         assert e["compiled_share"] > 0.5, (task, e)
         # the compiled calls' time is part of the episode's: their ceiling is above it
         assert e["compiled_realtime_factor"] > e["realtime_factor"], (task, e)
-    assert len(format_lines(sec, quick=True)) == 2 * len(TASKS)
+        # the Python a tick runs, by part: every part ran, and the parts are within the whole
+        parts = e["python_parts_us_per_tick"]
+        assert set(parts) == {"user", "observation", "watch", "log", "perception"}, parts
+        assert all(v > 0 for v in parts.values()), (task, parts)
+        assert sum(parts.values()) < e["python_us_per_tick"], (task, parts)
+    assert len(format_lines(sec, quick=True)) == 3 * len(TASKS)

@@ -34,6 +34,35 @@ def _bare_step_s(model: mujoco.MjModel, states: list[mujoco.MjData]) -> float:
     return total / max(n, 1)
 
 
+# the Python a tick runs, by part: (the episode's attribute holding it or None, the method)
+PARTS = {
+    "user": ("user", "act"),
+    "observation": (None, "observation"),
+    "watch": (None, "_watch"),
+    "log": ("rec", "row"),
+    "perception": ("sim", "frames"),
+}
+
+
+def _timed_parts(ep) -> dict[str, float]:
+    """Time [s] spent in each of :data:`PARTS`, accumulated as the episode runs: each method
+    is shadowed on its instance by a timer around it (about 0.5 us a call)."""
+    acc = dict.fromkeys(PARTS, 0.0)
+    for part, (owner, name) in PARTS.items():
+        obj = ep if owner is None else getattr(ep, owner)
+        fn = getattr(obj, name)
+
+        def timed(*args, _fn=fn, _part=part, **kw):
+            t0 = time.perf_counter()
+            try:
+                return _fn(*args, **kw)
+            finally:
+                acc[_part] += time.perf_counter() - t0
+
+        setattr(obj, name, timed)
+    return acc
+
+
 def episode_speed(
     task: str, seed: int = 1, max_time_s: float | None = None, native: bool = True
 ) -> dict:
@@ -54,6 +83,7 @@ def episode_speed(
     ep = Episode(
         task, make_user("semg", seed), seed=seed, max_time_s=max_time_s, hook=sample, native=native
     )
+    parts = _timed_parts(ep)
     while ep.advance():
         pass
     res = ep.finish()
@@ -82,6 +112,8 @@ def episode_speed(
         # the episode's real-time factor if Python cost nothing: its compiled cycle's ceiling
         "compiled_realtime_factor": round(dt / (comp_us * 1e-6), 2) if comp_us else None,
         "python_us_per_tick": round(py_us, 1),
+        # that Python by part (PARTS), and the rest: the runtime's and the cycle's exchange
+        "python_parts_us_per_tick": {k: round(1e6 * v / ticks, 1) for k, v in parts.items()},
         "target": TARGETS.get(task),
     }
 
@@ -123,4 +155,9 @@ def format_lines(section: dict, quick: bool) -> list[str]:
                 f"({e['compiled_realtime_factor']:.1f}x if Python cost nothing), Python "
                 f"{e['python_us_per_tick']:.0f} us per 10 ms tick (the user, perception, the log)"
             )
+        parts = e.get("python_parts_us_per_tick")
+        if parts:
+            rest = e["python_us_per_tick"] - sum(parts.values())
+            each = ", ".join(f"{k} {v:.0f}" for k, v in parts.items())
+            lines.append(f"episodes.{task:12s} Python per tick: {each}, the rest {rest:.0f} us")
     return lines
