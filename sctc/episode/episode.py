@@ -42,6 +42,7 @@ from sctc.episode.watch import Watches
 from sctc.ir import ControllerParams, HandCommand
 from sctc.native.build import NativeUnavailable
 from sctc.native.cycle import native_cycle
+from sctc.native.watch import native_watch
 from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World
 from sctc.sim import SimulationWarning, is_held
 from sctc.sim.limits import SINGULAR, JointLimitWatch, SingularityWatch
@@ -108,6 +109,8 @@ class Episode(CompiledCycles, Exchange, Watches):
         self._near_face = False
         self._limits = JointLimitWatch(sim.model)
         self._singular = SingularityWatch(sim.model, sim.index.tcp_site, sim._arm_dof)
+        # their tests compiled, where they can be built
+        self._nwatch = native_watch(sim, self.keep_out, self._limits) if native else None
         stack.bound_speed(None)
         self._n_safety0 = len(stack.safety.events)
         stack.reset_safety()

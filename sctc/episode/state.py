@@ -23,6 +23,7 @@ if TYPE_CHECKING:
     from sctc.ir import ControllerParams, HandCommand
     from sctc.native.cycle import NativeCycle
     from sctc.native.skill import NativeRuntime
+    from sctc.native.watch import NativeWatch
     from sctc.runtime import BoundSkill, MeasuredState
     from sctc.sim import Simulation
     from sctc.sim.limits import JointLimitWatch, SingularityWatch
@@ -49,6 +50,7 @@ class EpisodeState:
     keep_out: KeepOut | None
     _limits: JointLimitWatch
     _singular: SingularityWatch
+    _nwatch: NativeWatch | None  # the watch's tests compiled (sctc.native.watch)
     rec: Recorder
     rt: BoundSkill | None  # shared control's runtime
     manual_ctl: ManualControl | None

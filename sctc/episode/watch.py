@@ -7,9 +7,14 @@ and the person in the chair (keep-out volumes, the speed bound near the face).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from sctc.control.stack import _HAND_IDX
 from sctc.episode.state import EpisodeState
 from sctc.sim import is_held
+
+if TYPE_CHECKING:
+    from sctc.native.watch import Seen
 
 
 class Watches(EpisodeState):
@@ -20,7 +25,8 @@ class Watches(EpisodeState):
         stopped."""
         k, sim = self.k, self.sim
         self._hold_weight()
-        reached, left = self._limits.update(sim.data.qpos)
+        seen = self._nwatch.run() if self._nwatch is not None else None
+        reached, left = self._limits.update(sim.data.qpos, seen.codes if seen else None)
         for a in reached:
             self.rec.event(t, "joint_limit", phase, a.describe())
         for a in left:
@@ -30,7 +36,7 @@ class Watches(EpisodeState):
             if sg is not None:
                 what = "near a singularity" if sg[0] else "away from the singularity"
                 self.rec.event(t, "singularity", phase, f"{what} (sigma_min {sg[1]:.3f} m/rad)")
-        return self._user_safety(t, phase)
+        return self._user_safety(t, phase, seen)
 
     def _sensed_grasp(self, state) -> dict[str, bool]:
         """Role -> held, as the hand senses it (``sctc.episode.grasp_sense``)."""
@@ -61,14 +67,15 @@ class Watches(EpisodeState):
             self._held_mass = m
             self.stack.hold_weight(m)
 
-    def _user_safety(self, t: float, phase: str) -> bool:
+    def _user_safety(self, t: float, phase: str, seen: Seen | None = None) -> bool:
         """The person in the chair: a trip when the arm is inside a keep-out volume, and
-        the hand's speed bound near the face. True when the episode stopped."""
+        the hand's speed bound near the face (``seen``: the compiled tests' findings, else
+        they are made here). True when the episode stopped."""
         ko = self.keep_out
         if ko is None:
             return False
         data = self.sim.data
-        hit = ko.check(data)
+        hit = ko.check(data) if seen is None else ko.deepest(data, seen.pairs)
         if hit is not None:
             self.trips += 1
             self.stack.safety.tripped = True
@@ -78,7 +85,11 @@ class Watches(EpisodeState):
             return True
         user = self.sim.scene.user
         assert user is not None  # the keep-out volumes are the seated user's
-        near = ko.head_distance(data, data.site_xpos[self.sim.index.tcp_site]) < user.face_zone
+        if seen is None or seen.head_distance is None:
+            head = ko.head_distance(data, data.site_xpos[self.sim.index.tcp_site])
+        else:
+            head = seen.head_distance
+        near = head < user.face_zone
         if near != self._near_face:
             self._near_face = near
             self.stack.bound_speed(user.face_speed if near else None)

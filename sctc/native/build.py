@@ -26,6 +26,7 @@ from sctc.errors import SctcError
 _LOG = logging.getLogger("sctc.native")
 SOURCE = Path(__file__).with_name("cycle.cpp")  # the control cycle (Pinocchio, MuJoCo)
 SKILL_SOURCE = Path(__file__).with_name("skill.cpp")  # the runtime's cycle (proxsuite)
+WATCH_SOURCE = Path(__file__).with_name("watch.cpp")  # the episode's watch (plain C++)
 # Pinocchio's exported compile definitions (lib/cmake/pinocchio/pinocchioTargets.cmake):
 # the explicit template instantiations in libpinocchio_default, and boost's MPL limits.
 _DEFINES = (
@@ -99,6 +100,8 @@ def _proxsuite_version() -> str:
 def command(tc: Toolchain, src: Path, out: Path) -> list[str]:
     # no -march=native: Eigen's alignment must match libpinocchio_default's build
     cmd = [tc.cxx, "-O2", "-std=c++17", "-fPIC", "-shared", "-w"]
+    if src.name == WATCH_SOURCE.name:  # no headers, nothing to link
+        return cmd + [str(src), "-o", str(out)]
     cmd += [f"-D{d}" for d in _DEFINES]
     cmd += [f"-I{p}" for p in tc.includes]
     cmd += [str(src), "-o", str(out)]
@@ -110,7 +113,8 @@ def command(tc: Toolchain, src: Path, out: Path) -> list[str]:
 
 
 def library(cache_dir: Path | None = None, source_file: Path = SOURCE) -> Path:
-    """The compiled library of ``source_file`` (``SOURCE`` or ``SKILL_SOURCE``), built if
+    """The compiled library of ``source_file`` (``SOURCE``, ``SKILL_SOURCE`` or
+    ``WATCH_SOURCE``), built if
     not cached; ``NativeUnavailable`` if it cannot be built."""
     tc = toolchain()
     if source_file.name == SKILL_SOURCE.name and not (tc.includes[0] / "proxsuite").is_dir():
@@ -254,4 +258,28 @@ def _open_skill(path: Path) -> ctypes.CDLL:
     dll.sctc_skill_run.argtypes = [vp, i, i, i, vp, vp, d, i, d, vp, vp, vp, vp, i, vp]
     dll.sctc_skill_error.restype = ctypes.c_char_p
     dll.sctc_skill_error.argtypes = [vp]
+    return dll
+
+
+def load_watch(cache_dir: Path | None = None) -> ctypes.CDLL:
+    """The compiled episode watch (``watch.cpp``), loaded, with its C signatures declared."""
+    return _open_watch(library(cache_dir, WATCH_SOURCE))
+
+
+@functools.cache
+def _open_watch(path: Path) -> ctypes.CDLL:
+    try:
+        dll = ctypes.CDLL(str(path))
+    except OSError as exc:
+        raise NativeUnavailable(f"loading {path} failed: {exc}") from exc
+    vp, i, d = ctypes.c_void_p, ctypes.c_int, ctypes.c_double
+    dll.sctc_watch_new.restype = vp
+    # MuJoCo's qpos, geom_xpos, geom_xmat, site_xpos; the geoms; the volumes; the TCP and
+    # the head; the joints' bands
+    dll.sctc_watch_new.argtypes = [vp, vp, vp, vp, i, vp, vp, i, vp, vp, vp, i, i, d, i]
+    dll.sctc_watch_new.argtypes += [vp] * 5
+    dll.sctc_watch_free.restype = None
+    dll.sctc_watch_free.argtypes = [vp]
+    dll.sctc_watch_run.restype = i
+    dll.sctc_watch_run.argtypes = [vp, vp, vp, vp]
     return dll

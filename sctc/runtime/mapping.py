@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import weakref
 
+import casadi as ca
 import numpy as np
 
 from sctc.geometry.buffers import bind
@@ -24,18 +25,49 @@ def twist(H0: np.ndarray, H1: np.ndarray, dt: float) -> np.ndarray:
     return out
 
 
-class _Probe:
-    """A phase's ``hmap`` bound to buffers once (a CasADi call from numpy costs ~40 us)."""
+def _twist_sx(H0: ca.SX, H1: ca.SX, dt: float) -> ca.SX:
+    """:func:`twist` as a CasADi expression (4x4 poses in, a 6-column out)."""
+    R = H1[:3, :3] @ H0[:3, :3].T
+    c = ca.fmin(1.0, ca.fmax(-1.0, 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0)))
+    a = ca.acos(c)
+    w = ca.vertcat(R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1])
+    k = ca.if_else(a > 1e-9, 0.5 * a / ca.sin(a), 0.5)  # the unused branch's 0/0 is dropped
+    return ca.vertcat((H1[:3, 3] - H0[:3, 3]) / dt, w * k / dt)
 
-    def __init__(self, fn, n_p: int) -> None:
+
+def mapping_function(hmap: ca.Function, n_channels: int, n_p: int, dt: float) -> ca.Function:
+    """One CasADi function ``(H_prev, P) -> M`` (6 x n_channels): the twist [m/s, rad/s] of
+    one unit of each channel through ``hmap`` over ``dt`` [s], the other channels at 0 and
+    the trigger and the world as ``P`` holds them (the finite differences of
+    :func:`phase_mapping`, in one call instead of n + 1 and n twists)."""
+    H = ca.SX.sym("H_prev", 16)
+    P = ca.SX.sym("P", n_p)
+    rest = P[n_channels:]
+
+    def pose(i: int | None) -> ca.SX:
+        ch = [1.0 if j == i else 0.0 for j in range(n_channels)]
+        return ca.reshape(hmap(H, ca.vertcat(ca.DM(ch), rest)), 4, 4)
+
+    base = pose(None)
+    cols = [_twist_sx(base, pose(i), dt) for i in range(n_channels)]
+    M = ca.horzcat(*cols) if cols else ca.SX(6, 0)
+    return ca.Function("phase_mapping", [H, P], [M], ["H_prev", "P"], ["M"], {"cse": True})
+
+
+class _Probe:
+    """A phase's :func:`mapping_function` bound to buffers once (a CasADi call from numpy
+    costs ~40 us)."""
+
+    def __init__(self, fn: ca.Function, n_channels: int, n_p: int) -> None:
         self.H = np.zeros(16)
         self.P = np.zeros(n_p)
-        self.out = np.zeros(16)
+        self.out = np.zeros(6 * n_channels)
+        self.n = n_channels
         self._buf, self._call = bind(fn, (self.H, self.P), (self.out,))
 
     def __call__(self) -> np.ndarray:
         self._call()
-        return self.out.reshape(4, 4, order="F").copy()
+        return self.out.reshape(6, self.n, order="F").copy()
 
 
 _PROBES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -47,19 +79,11 @@ def phase_mapping(rt: BoundSkill) -> np.ndarray:
     """
     probes = _PROBES.setdefault(rt, {})
     probe = probes.get(rt.phase_index)
-    if probe is None:
-        fn = rt.skill.phases[rt.phase_index].functions["hmap"]
-        probe = probes[rt.phase_index] = _Probe(fn, rt.P.size)
     n = rt.layout.n_channels
-    P = probe.P
-    P[:] = rt.P
-    P[:n] = 0.0
+    if probe is None:
+        hmap = rt.skill.phases[rt.phase_index].functions["hmap"]
+        fn = mapping_function(hmap, n, rt.P.size, rt.cfg.dt)
+        probe = probes[rt.phase_index] = _Probe(fn, n, rt.P.size)
+    probe.P[:] = rt.P
     probe.H[:] = rt.H_prev
-    base = probe()
-    out = np.zeros((6, n))
-    dt = rt.cfg.dt
-    for i in range(n):
-        P[:n] = 0.0
-        P[i] = 1.0
-        out[:, i] = twist(base, probe(), dt)
-    return out
+    return probe()

@@ -269,6 +269,8 @@ class BoundSkill:
 
     def _set_pose(self, i: int, H, what: str, limit: bool) -> bool:
         H = np.asarray(H, dtype=float)
+        if H.shape == (4, 4) and H.T.tobytes() == self.P[i : i + 16].tobytes():
+            return False  # as it is, to the bit (what a step to it would leave)
         if H.shape != (4, 4) or not np.isfinite(H).all():
             self._event("world_rejected", f"{what}: not a finite 4x4 pose")
             return False

@@ -44,6 +44,7 @@ class JointLimitWatch:
         self._lo = np.array([r[2] for r in rows])
         self._hi = np.array([r[3] for r in rows])
         self._at: dict[str, AtLimit] = {}
+        self._last: tuple[int, ...] | None = None  # the codes of the last update
 
     def at_limit(self, qpos: np.ndarray, margin: float = MARGIN) -> list[AtLimit]:
         """The joints within ``margin`` [rad] of a stop now (no hysteresis)."""
@@ -55,22 +56,47 @@ class JointLimitWatch:
             out.append(AtLimit(self._names[i], "lower" if low else "upper", float(lim)))
         return out
 
-    def update(self, qpos: np.ndarray) -> tuple[list[AtLimit], list[AtLimit]]:
-        """The joints that reached a stop and those that left one since the last call."""
+    def bands(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """What :meth:`codes` tests: the watched joints' qpos addresses, the bounds [rad]
+        of being at a stop (``lo + MARGIN``, ``hi - MARGIN``) and of being near one
+        (``lo + RELEASE``, ``hi - RELEASE``)."""
+        lo, hi = self._lo, self._hi
+        return self._adr, lo + MARGIN, hi - MARGIN, lo + RELEASE, hi - RELEASE
+
+    def codes(self, qpos: np.ndarray) -> tuple[int, ...]:
+        """Per watched joint: 1 at its lower stop, 2 at its upper stop (within ``MARGIN``),
+        4 near a stop (within ``RELEASE``), or'ed."""
         q = qpos[self._adr]
         lo, hi = self._lo, self._hi
-        if not self._at and bool(
-            ((q > lo + RELEASE) & (q < hi - RELEASE)).all()
-        ):  # the common case: nowhere near a stop, nor at one before
+        c = (q <= lo + MARGIN) * 1 + (q >= hi - MARGIN) * 2
+        c += ((q <= lo + RELEASE) | (q >= hi - RELEASE)) * 4
+        return tuple(c.tolist())
+
+    def update(
+        self, qpos: np.ndarray, codes: tuple[int, ...] | None = None
+    ) -> tuple[list[AtLimit], list[AtLimit]]:
+        """The joints that reached a stop and those that left one since the last call;
+        ``codes``: :meth:`codes` of ``qpos``, where the caller has them already."""
+        if codes is None:
+            if not self._at:  # the common case: nowhere near a stop, nor at one before
+                q = qpos[self._adr]
+                if bool(((q > self._lo + RELEASE) & (q < self._hi - RELEASE)).all()):
+                    self._last = None
+                    return [], []
+            codes = self.codes(qpos)
+        if codes == self._last:  # as at the last call, which left ``_at`` consistent
             return [], []
-        # at_limit's two tests, in one pass: within MARGIN of a stop now, within RELEASE held
-        low = q <= lo + MARGIN
-        now = {}
-        for i in np.flatnonzero(low | (q >= hi - MARGIN)).tolist():
-            side, lim = ("lower", lo[i]) if low[i] else ("upper", hi[i])
-            now[self._names[i]] = AtLimit(self._names[i], side, float(lim))
-        near = (q <= lo + RELEASE) | (q >= hi - RELEASE)
-        held = {self._names[i] for i in np.flatnonzero(near).tolist()}
+        self._last = codes
+        now, held = {}, set()
+        for i, c in enumerate(codes):
+            if not c:
+                continue
+            name = self._names[i]
+            if c & 4:
+                held.add(name)
+            if c & 3:  # at a stop: the lower one where both are within reach
+                side, lim = ("lower", self._lo[i]) if c & 1 else ("upper", self._hi[i])
+                now[name] = AtLimit(name, side, float(lim))
         reached = [a for j, a in now.items() if j not in self._at]
         left = [a for j, a in self._at.items() if j not in held]
         for a in reached:

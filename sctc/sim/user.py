@@ -114,22 +114,37 @@ class KeepOut:
         self._radius = model.geom_size[v, 0][:, None]  # (2, 1) [m]
         self._names = [model.geom(int(g)).name[len("user_") :] for g in v]
 
+    def bounds(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, float]:
+        """What :meth:`near` tests: the robot's geoms and their bounding radii [m], the
+        volumes, their half lengths and radii [m], and the head's radius [m]."""
+        v = self.volumes
+        head_r = float(self.model.geom_size[v[0], 0])
+        return self.geoms, self._rb, v, self._half[:, 0], self._radius[:, 0], head_r
+
     def check(self, data: mujoco.MjData) -> Intrusion | None:
         """The deepest intrusion now, or None (positions from the last ``mj_forward`` or
         ``mj_step``)."""
-        m, vols = self.model, self.volumes
-        # a lower bound of each geom's distance: its bounding sphere to each volume's axis
+        return self.deepest(data, self.near(data))
+
+    def near(self, data: mujoco.MjData) -> list[tuple[int, int]]:
+        """The (volume, geom) index pairs that may intersect: a lower bound of each geom's
+        distance, its bounding sphere to each volume's axis, under its bounding radius."""
+        vols = self.volumes
         gpos = data.geom_xpos[self.geoms]  # (G, 3)
         axes = data.geom_xmat[vols][:, 2::3]  # (2, 3): each volume's z axis
         rel = gpos[None, :, :] - data.geom_xpos[vols][:, None, :]  # (2, G, 3)
         along = np.clip(np.einsum("vgk,vk->vg", rel, axes), -self._half, self._half)
         perp = rel - along[:, :, None] * axes[:, None, :]
         gap = np.sqrt(np.einsum("vgk,vgk->vg", perp, perp)) - self._radius
-        near = gap < self._rb
-        if not near.any():
-            return None
+        i, j = np.nonzero(gap < self._rb)
+        return list(zip(i.tolist(), j.tolist()))
+
+    def deepest(self, data: mujoco.MjData, pairs) -> Intrusion | None:
+        """The deepest intrusion among the (volume, geom) index ``pairs`` (of :meth:`near`),
+        by ``mj_geomDistance``, or None."""
+        m, vols = self.model, self.volumes
         worst: Intrusion | None = None
-        for i, j in zip(*np.nonzero(near)):
+        for i, j in pairs:
             g, v = int(self.geoms[j]), int(vols[i])
             d = mujoco.mj_geomDistance(m, data, g, v, 0.05, None)
             if d < 0.0 and (worst is None or -d > worst.depth):

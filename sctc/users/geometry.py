@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Mapping
 
 import numpy as np
+from numpy.linalg import _umath_linalg
 
 # Weight of the rotation rows in the least squares [m/rad]: 1 rad/s counts like 0.1 m/s.
 ROT_WEIGHT = 0.1
@@ -57,12 +59,29 @@ def channels_for(
     W = _weights(rot_weight)
     # singular values under ``rcond`` of the largest are dropped: nearly parallel columns (as
     # normalized_scalar mappings make) must not trade huge opposite inputs for tiny gains
-    c, *_ = np.linalg.lstsq(W[:, None] * M, W * np.asarray(twist, dtype=float), rcond=rcond)
+    c = _lstsq(W[:, None] * M, W * np.asarray(twist, dtype=float), rcond)
     c = np.where(np.abs(M).sum(axis=0) > 1e-12, c, 0.0)
     peak = float(np.abs(c).max()) if c.size else 0.0
     if peak > 1.0:
         c = c / peak
     return c
+
+
+def _lstsq(A: np.ndarray, b: np.ndarray, rcond: float) -> np.ndarray:
+    """``np.linalg.lstsq(A, b, rcond)[0]`` for a vector ``b``: numpy's own LAPACK routine
+    (``gelsd``), to the last bit, without the ~15 us of its wrapper; numpy's wrapper
+    decides where an input is not finite or the routine fails (its errors, its warnings)."""
+    if (
+        A.shape[1]
+        and b.ndim == 1
+        and A.dtype == b.dtype == np.float64
+        and math.isfinite(float(A.sum()) + float(b.sum()))
+    ):
+        with np.errstate(all="ignore"):
+            x = _umath_linalg.lstsq(A, b[:, None], rcond, signature="ddd->ddid")[0]
+        if np.isfinite(x).all():
+            return x[:, 0]
+    return np.linalg.lstsq(A, b, rcond=rcond)[0]
 
 
 @functools.lru_cache(maxsize=8)

@@ -171,3 +171,20 @@ def test_intent_is_pure_observation():
     it = make_user("semg", 0).intent
     out = it(loop.observe(), 2.0, 1.5)
     assert isinstance(out, Intent) and out.point.shape == (3,)
+
+
+def test_the_least_squares_are_numpys_to_the_last_bit():
+    """channels_for calls numpy's LAPACK routine without its wrapper: the same bits, and
+    numpy's own answer where the routine gives up."""
+    from sctc.users.geometry import _lstsq
+
+    rng = np.random.default_rng(0)
+    for k in range(500):
+        A, b = rng.normal(size=(6, 3)), rng.normal(size=6)
+        if k % 3 == 0:
+            A[:, 2] = A[:, 1] * (1 + 1e-10)  # rank deficient under rcond
+        if k % 5 == 0:
+            A[:, 0] = 0.0
+        assert np.array_equal(_lstsq(A, b, 0.05), np.linalg.lstsq(A, b, rcond=0.05)[0])
+    with pytest.raises(np.linalg.LinAlgError):
+        _lstsq(np.full((6, 3), np.nan), np.ones(6), 0.05)
