@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping
 
 import mujoco
@@ -12,6 +13,7 @@ from sctc.control.ik import solve_ik
 from sctc.errors import SctcError
 from sctc.geometry.spatial import yaw_of
 from sctc.ir import ControllerParams, HandCommand
+from sctc.native import native_cycle
 from sctc.robot import ARM_HOME, ARM_JOINTS, BASE_JOINTS
 from sctc.sim import Simulation, is_grasped, load_scene
 from sctc.sim.build import SceneSource
@@ -26,10 +28,64 @@ class StartError(SctcError, RuntimeError):
 
 
 def _run(sim: Simulation, stack: ControllerStack, H, params, seconds: float) -> None:
+    """The stack toward ``H`` with ``params`` for ``seconds`` [s]: on the compiled cycle
+    where it can be built (bit for bit the Python cycle, three times as fast)."""
+    nc = native_cycle(sim, stack)
     for _ in range(int(round(seconds / sim.dt))):
+        if nc is not None:
+            nc.step(H, params)
+            continue
         out = stack.step(H, params, sim.state())
         sim.apply(out)
         sim.step()
+
+
+# the start postures found in this process, by what they depend on (``_start_key``): the
+# IK's 41 solves are the same for every trial of a study in the same world
+_POSTURES: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+_MAX_POSTURES = 64
+
+
+def _start_key(scene, placements: Mapping[str, np.ndarray], instance: str, back: float):
+    """What a start posture depends on, or None where it cannot be told (a scene by name
+    only): the scene's source and its files' modification times, the placements, the
+    instance, the distance back [m]."""
+    if not isinstance(scene, SceneSource):
+        return None
+    files = [scene.base, *(o.mjcf for o in scene.objects if o.mjcf)]
+    stamps = tuple((f, os.stat(f).st_mtime_ns if os.path.isfile(f) else None) for f in files)
+    placed = tuple(sorted((k, np.asarray(v, float).tobytes()) for k, v in placements.items()))
+    key = (scene, stamps, placed, instance, float(back))
+    try:
+        hash(key)
+    except TypeError:
+        return None
+    return key
+
+
+def _posture(
+    robot: RobotModel,
+    scene: str | SceneSource,
+    placements: Mapping[str, np.ndarray],
+    instance: str,
+    back: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """``<instance>.grasp``'s world pose and the arm posture [rad] with the TCP ``back``
+    [m] behind it along its approach axis (IK, out of the user's keep-out volumes); once
+    per process for the same scene, placements and instance."""
+    key = _start_key(scene, placements, instance, back)
+    got = _POSTURES.get(key) if key is not None else None
+    if got is None:
+        G = _grasp_frame(scene, placements, instance)
+        pre = G.copy()
+        pre[:3, 3] -= back * G[:3, 2]
+        q = _ik(robot, pre, instance, placements, _clear_of_user(scene, placements))
+        got = (G, q)
+        if key is not None:
+            if len(_POSTURES) >= _MAX_POSTURES:
+                _POSTURES.clear()
+            _POSTURES[key] = got
+    return got[0].copy(), got[1].copy()
 
 
 def start_at_home(
@@ -50,10 +106,7 @@ def start_before(
     """EDAN with the tcp ``back`` [m] behind ``<instance>.grasp`` along its approach axis,
     oriented for the grasp (the user has already turned the hand towards the object)."""
     robot = RobotModel()
-    G = _grasp_frame(scene, placements, instance)
-    pre = G.copy()
-    pre[:3, 3] -= back * G[:3, 2]
-    q = _ik(robot, pre, instance, placements, _clear_of_user(scene, placements))
+    _, q = _posture(robot, scene, placements, instance, back)
     sim = Simulation(load_scene(scene, dict(placements), arm_q=q))
     stack = ControllerStack(robot)
     stack.reset(sim.state())
@@ -141,10 +194,7 @@ def start_in_hand(
     object is not held afterwards. ``cosim_liquid``: see ``load_scene``.
     """
     robot = RobotModel()
-    G = _grasp_frame(scene, placements, instance)
-    pre = G.copy()
-    pre[:3, 3] -= APPROACH_BACK * G[:3, 2]
-    q = _ik(robot, pre, instance, placements, _clear_of_user(scene, placements))
+    G, q = _posture(robot, scene, placements, instance, APPROACH_BACK)
     sim = Simulation(load_scene(scene, dict(placements), arm_q=q, cosim_liquid=cosim_liquid))
     stack = ControllerStack(robot)
     stack.reset(sim.state())

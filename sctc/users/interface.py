@@ -47,7 +47,8 @@ class InputModel:
         self._t_last = t
         self._t_report = t
         c, trig = self._decided
-        x = self.mix @ (p.gain * np.clip(c, -1.0, 1.0))
+        # np.maximum and np.minimum: np.clip's values, without its ~4 us of wrapper
+        x = self.mix @ (p.gain * np.minimum(np.maximum(c, -1.0), 1.0))
         if p.noise_std:
             a = math.exp(-dt / p.noise_tau_s)
             self._noise = a * self._noise + p.noise_std * math.sqrt(1 - a * a) * (
@@ -67,6 +68,6 @@ class InputModel:
         dz = p.deadzone
         mag = np.abs(x)
         x = np.where(mag < dz, 0.0, np.sign(x) * (mag - dz) / (1.0 - dz))
-        x = np.clip(x, -p.saturation, p.saturation)
+        x = np.minimum(np.maximum(x, -p.saturation), p.saturation)
         self._out = (x, trig)
         return self._out

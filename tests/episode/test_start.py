@@ -1,0 +1,58 @@
+"""How an episode starts: the arm's posture found once per world (the IK's restarts are
+the same for every trial), and the settling moves on the compiled cycle, bit for bit."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sctc.episode import start
+from sctc.episode.prepare import resolve_task, set_up
+from sctc.objects.world import load_world
+from sctc.sim.build import scene_source
+
+
+def _drawer():
+    task = resolve_task("open_drawer")
+    w, _ = load_world(task.world)
+    return task, w
+
+
+def test_a_start_posture_is_found_once_per_scene_and_placements(monkeypatch):
+    from sctc.episode.perception import pose_matrix
+
+    task, w = _drawer()
+    scene = scene_source(w)
+    placements = {i.name: pose_matrix(i.pose) for i in w.instances}
+    placements["wheelchair"] = pose_matrix(w.wheelchair)
+    calls = []
+    ik = start._ik
+    monkeypatch.setattr(start, "_ik", lambda *a, **k: calls.append(1) or ik(*a, **k))
+    monkeypatch.setattr(start, "_POSTURES", {})
+    robot = start.RobotModel()
+    G1, q1 = start._posture(robot, scene, placements, "drawer", 0.15)
+    G2, q2 = start._posture(robot, scene, placements, "drawer", 0.15)
+    assert len(calls) == 1 and np.array_equal(q1, q2) and np.array_equal(G1, G2)
+    q2[0] += 1.0  # a copy: the cached posture stays as found
+    assert np.array_equal(start._posture(robot, scene, placements, "drawer", 0.15)[1], q1)
+    moved = dict(placements)
+    moved["drawer"] = moved["drawer"].copy()
+    moved["drawer"][0, 3] += 0.01
+    start._posture(robot, scene, moved, "drawer", 0.15)
+    start._posture(robot, scene, placements, "drawer", 0.10)
+    assert len(calls) == 3  # another placement, another distance: solved anew
+    assert start._start_key("kitchen", placements, "drawer", 0.15) is None  # a bare name
+
+
+def test_the_compiled_settling_leaves_the_state_the_python_one_does(monkeypatch):
+    """The pour starts with the thermos in hand: 2.4 s of the stack closing the hand."""
+    task = resolve_task("pour_water")
+    sims = []
+    for native in (True, False):
+        monkeypatch.setattr(start, "_POSTURES", {})
+        if not native:
+            monkeypatch.setattr(start, "native_cycle", lambda sim, stack: None)
+        sims.append(set_up(task).sim)
+    a, b = (s.data for s in sims)
+    assert a.time == b.time > 2.0
+    for name in ("qpos", "qvel", "act", "qacc_warmstart", "xfrc_applied"):
+        assert np.array_equal(getattr(a, name), getattr(b, name)), name
