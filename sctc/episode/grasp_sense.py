@@ -20,6 +20,7 @@ from sctc.robot import FINGERS, HAND_ACTUATED
 
 _PROX = np.array([HAND_ACTUATED.index(f"{f}_prox") for f in FINGERS])
 _MID = np.array([HAND_ACTUATED.index(f"{f}_mid") for f in FINGERS])
+_PAIRS = tuple(zip(_PROX.tolist(), _MID.tolist()))
 
 
 class GraspSense:
@@ -42,10 +43,17 @@ class GraspSense:
     def blocked(self, q: np.ndarray, targets: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """Per finger (``FINGERS`` order): wanted closed, and held back by something (still:
         a finger still moving lags its target without touching anything)."""
-        want = targets[_PROX] + targets[_MID]
-        got = q[_PROX] + q[_MID]
-        still = np.abs(qd[_PROX] + qd[_MID]) < self.max_speed
-        return (want > self.min_flex) & (want - got > self.min_deficit) & still
+        return np.array(self._blocked(np.asarray(q, float), np.asarray(targets, float), qd))
+
+    def _blocked(self, q: np.ndarray, targets: np.ndarray, qd) -> list[bool]:
+        """:meth:`blocked` on Python floats (five fingers: numpy's fixed costs dominate)."""
+        ql, tl, vl = q.tolist(), targets.tolist(), np.asarray(qd, float).tolist()
+        lo, short, vmax = self.min_flex, self.min_deficit, self.max_speed
+        out = []
+        for p, m in _PAIRS:
+            want = tl[p] + tl[m]
+            out.append(want > lo and want - (ql[p] + ql[m]) > short and abs(vl[p] + vl[m]) < vmax)
+        return out
 
     def update(
         self,
@@ -63,8 +71,8 @@ class GraspSense:
             self.role = grasp_role
         elif not closing:
             self.role = None
-        b = self.blocked(np.asarray(q, float), np.asarray(targets, float), np.asarray(qd, float))
-        others = int(b[1:].sum())
+        b = self._blocked(np.asarray(q, float), np.asarray(targets, float), qd)
+        others = sum(b[1:])
         now = (b[0] and others >= 2) or others >= 3
         if not now:
             self._since = None

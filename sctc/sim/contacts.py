@@ -23,6 +23,11 @@ class _HandTable(NamedTuple):
     part_of_geom: np.ndarray  # per geom: index into ``names`` of its hand part, or -1
     names: tuple[str, ...]  # "palm", then the fingers
     body_of_geom: np.ndarray
+    parts: list[int]  # ``part_of_geom`` as a list, for the few contacts a step has
+
+
+# up to this many contacts, a loop over them beats numpy's fixed cost (~1 us an operation)
+_FEW = 32
 
 
 _TABLES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -39,7 +44,8 @@ def _table(model: mujoco.MjModel) -> tuple[_HandTable, dict[str, np.ndarray]]:
             for seg in ("base", "prox", "mid", "dist"):
                 part_of_body[model.body(f"{f}_{seg}").id] = i
         body = np.asarray(model.geom_bodyid, dtype=np.int64)
-        got = (_HandTable(part_of_body[body], names, body), {})
+        part = part_of_body[body]
+        got = (_HandTable(part, names, body, part.tolist()), {})
         _TABLES[model] = got
     return got
 
@@ -47,16 +53,26 @@ def _table(model: mujoco.MjModel) -> tuple[_HandTable, dict[str, np.ndarray]]:
 def hand_contacts(model: mujoco.MjModel, data: mujoco.MjData, instance: str) -> set[str]:
     """Names of the hand parts (``palm`` or a finger name) touching body ``instance``."""
     tab, objects = _table(model)
-    in_obj = objects.get(instance)
-    if in_obj is None:
+    got = objects.get(instance)
+    if got is None:
         obj = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, instance)
         if obj < 0:
             raise KeyError(f"no body {instance!r} in the scene")
-        in_obj = objects[instance] = _subtree(model, obj)[tab.body_of_geom]
+        in_obj = _subtree(model, obj)[tab.body_of_geom]
+        got = objects[instance] = (in_obj, frozenset(np.flatnonzero(in_obj).tolist()))
+    in_obj, obj_geoms = got
     n = data.ncon
     if n == 0:
         return set()
     g = data.contact.geom[:n]
+    if n <= _FEW:
+        part, hit = tab.parts, set()
+        for a, b in g.tolist():
+            if a in obj_geoms and part[b] >= 0:
+                hit.add(part[b])
+            if b in obj_geoms and part[a] >= 0:
+                hit.add(part[a])
+        return {tab.names[i] for i in hit}
     g1, g2 = g[:, 0], g[:, 1]
     p1, p2 = tab.part_of_geom[g1], tab.part_of_geom[g2]
     hit = set(p2[in_obj[g1] & (p2 >= 0)].tolist())

@@ -17,7 +17,7 @@ from sctc.control.ik import solve_ik
 from sctc.geometry.spatial import exp3
 from sctc.ir import ControllerParams, HandCommand
 from sctc.robot import ARM_HOME
-from sctc.sim import Simulation, load_scene
+from sctc.sim import Simulation, contacts, load_scene
 from sctc.sim.contacts import hand_contacts, is_grasped
 from sctc.sim.liquid import liquid_geoms
 
@@ -55,6 +55,11 @@ def grasp_run():
     log["approach_error"] = float(np.linalg.norm(sim.tcp_pose()[:3, 3] - G[:3, 3]))
     run(G, hold, 1.5)  # close the hand
     log["parts"] = hand_contacts(m, d, "thermos")
+    few, contacts._FEW = contacts._FEW, 0  # the same contacts through the numpy path
+    try:
+        log["parts_numpy"] = hand_contacts(m, d, "thermos")
+    finally:
+        contacts._FEW = few
     hand_geoms = {  # what the robot touches of the thermos: its outside, the shell capsule
         m.geom(g).name or m.body(m.geom_bodyid[g]).name
         for c in d.contact[: d.ncon]
@@ -96,6 +101,7 @@ def grasp_run():
 
 
 def test_hand_closes_on_the_thermos(grasp_run):
+    assert grasp_run["parts_numpy"] == grasp_run["parts"]  # the loop and numpy agree
     assert grasp_run["approach_error"] < 3e-3
     assert grasp_run["grasped"], grasp_run["parts"]
     assert {"thumb", "palm"} <= grasp_run["parts"] and len(grasp_run["parts"]) >= 4
