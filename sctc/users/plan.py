@@ -36,7 +36,8 @@ from sctc.users.intents import V_MAX, W_MAX, Intent, Z, hand
 
 if TYPE_CHECKING:
     from sctc.control.parking import Parking
-    from sctc.runtime.step import BoundSkill
+    from sctc.native.skill import NativeRuntime
+    from sctc.runtime.step import BoundSkill, MeasuredState, UserInput
 
 
 class Want(NamedTuple):
@@ -96,6 +97,7 @@ class PlanIntent:
     def reset(self) -> None:
         self.goal.reset()
         self.plan: BoundSkill | None = None  # the skill bound to the world as the user sees it
+        self._native: NativeRuntime | None = None  # the plan's cycle compiled, where it can be
         self._plan_t = 0.0  # [s] the plan's own clock
         self._carried: set[str] = set()
         self._waiting = False  # the hand fell behind: the plan waits for it
@@ -132,7 +134,7 @@ class PlanIntent:
         return MeasuredState(objects=objects, grasped=held, grasps=grasps, wheelchair=chair)
 
     def _bind(self, obs, seen, view: View) -> None:
-        from sctc.runtime.step import RuntimeConfig, World, bind
+        from sctc.runtime.step import RuntimeConfig, World
 
         objects = {}
         for r, _ in obs.skill.parameters:
@@ -145,7 +147,7 @@ class PlanIntent:
             wheelchair=seen.wheelchair,
             grasped=dict(seen.grasped),
         )
-        self.plan = bind(obs.skill, world, hand(obs), RuntimeConfig(dt=self.dt))
+        self.plan, self._native = _bind_plan(obs.skill, world, hand(obs), RuntimeConfig(dt=self.dt))
 
     def _plan_view(self, obs):
         """The observation as under shared control, with the plan in the runtime's place:
@@ -248,7 +250,23 @@ class PlanIntent:
         peak = float(np.max(np.abs(ch), initial=0.0))
         if 1e-6 < peak < self.min_push:  # a wanted motion is made, not crept towards
             ch = ch * (self.min_push / peak)
-        rt.step(UserInput(tuple(float(c) for c in ch), bool(it.trigger)), seen)
+        self._step(rt, UserInput(tuple(float(c) for c in ch), bool(it.trigger)), seen)
+
+    def _step(self, rt: BoundSkill, ui: UserInput, seen: MeasuredState) -> None:
+        """``rt.step(ui, seen)``: on the compiled cycle where it was built, the cycles it
+        hands back finished in Python, as the episode's runtime runs (bit for bit)."""
+        nrt = self._native
+        if nrt is None:
+            rt.step(ui, seen)
+            return
+        from sctc.native.skill import ALL_DONE
+
+        if not rt.begin(ui, seen):
+            rt._result("hold", 0, 1.0)  # what step() returns for a rejected input
+            return
+        res = nrt.run(1, True)
+        if res.code != ALL_DONE:
+            nrt.resume(res.code)
 
     def _drive(self, rt, ph, chair: np.ndarray) -> tuple[float, float] | None:
         """The chair command the plan needs now, or None."""
@@ -276,6 +294,23 @@ class PlanIntent:
             return None
         fwd = max(-self.drive_speed, min(self.drive_speed, self.drive_gain * out))
         return (fwd, 0.0)
+
+
+def _bind_plan(skill, world, H, cfg):
+    """The plan bound with its compiled functions and its cycle compiled, or (no compiler,
+    a projection the compiled cycle does not run) as far as it can be, else interpreted."""
+    from sctc.native import NativeUnavailable
+    from sctc.native.skill import NativeRuntime
+    from sctc.runtime.step import bind
+
+    try:
+        rt = bind(skill, world, H, cfg, native=True)
+    except NativeUnavailable:
+        return bind(skill, world, H, cfg), None
+    try:
+        return rt, NativeRuntime(rt)
+    except NativeUnavailable:
+        return rt, None
 
 
 def _num(x) -> float:

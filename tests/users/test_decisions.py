@@ -188,3 +188,32 @@ def test_the_least_squares_are_numpys_to_the_last_bit():
         assert np.array_equal(_lstsq(A, b, 0.05), np.linalg.lstsq(A, b, rcond=0.05)[0])
     with pytest.raises(np.linalg.LinAlgError):
         _lstsq(np.full((6, 3), np.nan), np.ones(6), 0.05)
+
+
+def test_the_manual_users_plan_runs_on_the_compiled_cycle():
+    """The plan's cycle compiled (as the episode's runtime under shared control) keeps the
+    interpreted plan's phases and targets, through the pour's transitions."""
+    from harness import T_TH_GRASP, P
+
+    from sctc.geometry.spatial import inv
+    from sctc.runtime import MeasuredState, RuntimeConfig, UserInput, World, bind
+    from sctc.users.plan import PlanIntent, _bind_plan
+
+    th, mug = P((0.75, -0.25, 0.80)), P((0.85, -0.05, 0.75))
+    world = World({"grasped": th, "target": mug}, {"grasped": inv(T_TH_GRASP)})
+    skill, cfg = compiled("pour_water"), RuntimeConfig(dt=0.01)
+    fast, nrt = _bind_plan(skill, world, th @ T_TH_GRASP, cfg)
+    slow = bind(skill, world, th @ T_TH_GRASP, cfg, native=True)
+    assert nrt is not None  # a compiler is at hand: the plan's cycle is compiled
+    plan = PlanIntent()
+    plan._native = nrt
+    seen = MeasuredState(objects={"target": mug}, grasped={"grasped": True})
+    phases = set()
+    for k in range(3000):
+        ui = UserInput((0.0, 0.0, 1.0) if k < 300 else (0.6, 0.4, 0.8), k % 400 == 399)
+        plan._step(fast, ui, seen)
+        slow.step(ui, seen)
+        assert fast.phase == slow.phase
+        np.testing.assert_allclose(fast.target_pose, slow.target_pose, atol=1e-12)
+        phases.add(fast.phase)
+    assert len(phases) >= 3 and nrt.native_cycles > 1000
