@@ -7,6 +7,7 @@ from typing import NamedTuple
 import mujoco
 import numpy as np
 
+from sctc.native.watch import liquid_counter
 from sctc.sim.liquid import liquid_geoms
 
 
@@ -33,17 +34,32 @@ def _inside(xpos: np.ndarray, R: np.ndarray, p: np.ndarray, c: Container) -> np.
 class LiquidGauge:
     """Fractions of the liquid in the source, in the target and spilled (neither)."""
 
-    def __init__(self, model: mujoco.MjModel, source: Container, target: Container) -> None:
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        source: Container,
+        target: Container,
+        data: mujoco.MjData | None = None,
+    ) -> None:
+        """``data``: the episode's, whose spheres the compiled counter reads (else numpy
+        counts whichever data :meth:`measure` is given)."""
         self.geoms = liquid_geoms(model, source.instance)
         if len(self.geoms) == 0:
             raise ValueError(f"the scene has no liquid in {source.instance!r} (bodies *_liquid*)")
         self.source, self.target = source, target
         self._s = model.body(source.instance).id
         self._t = model.body(target.instance).id
+        self._data, self._count = data, None
+        if data is not None:
+            s, t = (self._s, source.radius, source.height), (self._t, target.radius, target.height)
+            self._count = liquid_counter(data, self.geoms, s, t)
 
     def measure(self, data: mujoco.MjData) -> dict[str, float]:
-        x = data.geom_xpos[self.geoms]
         n = float(len(self.geoms))
+        if self._count is not None and data is self._data:
+            n_s, n_t = self._count.run()
+            return {"in_target": n_t / n, "in_source": n_s / n, "spilled": (n - n_s - n_t) / n}
+        x = data.geom_xpos[self.geoms]
         xmat, xpos = data.xmat, data.xpos
         s = _inside(x, xmat[self._s].reshape(3, 3), xpos[self._s], self.source)
         t = _inside(x, xmat[self._t].reshape(3, 3), xpos[self._t], self.target) & ~s

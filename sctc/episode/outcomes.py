@@ -65,7 +65,7 @@ class LiquidIn:
     gauge: LiquidGauge | None = field(default=None, repr=False)
 
     def bind(self, sim: Simulation) -> None:
-        self.gauge = LiquidGauge(sim.model, self.source, self.target)
+        self.gauge = LiquidGauge(sim.model, self.source, self.target, sim.data)
 
     def measure(self, sim: Simulation) -> dict[str, float]:
         assert self.gauge is not None, "call bind(sim) first"

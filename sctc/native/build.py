@@ -282,4 +282,6 @@ def _open_watch(path: Path) -> ctypes.CDLL:
     dll.sctc_watch_free.argtypes = [vp]
     dll.sctc_watch_run.restype = i
     dll.sctc_watch_run.argtypes = [vp, vp, vp, vp]
+    dll.sctc_liquid_count.restype = None
+    dll.sctc_liquid_count.argtypes = [vp, vp, vp, vp, i, i, d, d, i, d, d, vp]
     return dll

@@ -96,4 +96,33 @@ int sctc_watch_run(void* h, int* pairs, int* codes, double* out) {
   return n;
 }
 
+// The liquid's spheres (points ``geom_xpos[geoms]``) inside a container: a cylinder of
+// radius ``r`` about the body's z axis, from 5 mm below its origin to 2 cm over its rim
+// ``h``. ``out[0]``: the points in the source; ``out[1]``: in the target and not the source
+// (sctc.episode.liquid.LiquidGauge).
+void sctc_liquid_count(const double* geom_xpos, const double* xmat, const double* xpos,
+                       const int* geoms, int n, int src, double src_r, double src_h, int dst,
+                       double dst_r, double dst_h, int* out) {
+  auto inside = [&](const double* x, int b, double r, double h) {
+    const double* R = xmat + 9 * b;
+    const double* p = xpos + 3 * b;
+    const double dx = x[0] - p[0], dy = x[1] - p[1], dz = x[2] - p[2];
+    const double lx = dx * R[0] + dy * R[3] + dz * R[6];
+    const double ly = dx * R[1] + dy * R[4] + dz * R[7];
+    const double lz = dx * R[2] + dy * R[5] + dz * R[8];
+    return std::hypot(lx, ly) < r && lz > -0.005 && lz < h + 0.02;
+  };
+  int in_src = 0, in_dst = 0;
+  for (int i = 0; i < n; ++i) {
+    const double* x = geom_xpos + 3 * geoms[i];
+    if (inside(x, src, src_r, src_h)) {
+      ++in_src;
+    } else if (inside(x, dst, dst_r, dst_h)) {
+      ++in_dst;
+    }
+  }
+  out[0] = in_src;
+  out[1] = in_dst;
+}
+
 }  // extern "C"

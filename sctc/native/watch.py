@@ -96,6 +96,50 @@ class NativeWatch:
             self._h = None
 
 
+class LiquidCounter:
+    """The liquid's spheres counted in a source and a target container (``watch.cpp``):
+    ``run() -> (in the source, in the target and not the source)``."""
+
+    def __init__(
+        self,
+        data: mujoco.MjData,
+        geoms: np.ndarray,
+        source: tuple[int, float, float],
+        target: tuple[int, float, float],
+    ) -> None:
+        """``source``, ``target``: (body id, inner radius [m], wall height [m])."""
+        dll = load_watch()
+        self._data = data  # the arrays' owner, alive as long as the pointers are used
+        self._geoms = np.ascontiguousarray(geoms, dtype=np.int32)
+        self._out = np.zeros(2, dtype=np.int32)
+        arrays = (data.geom_xpos, data.xmat, data.xpos)
+        self._run = dll.sctc_liquid_count
+        self._args = (
+            *(_ptr(x) for x in arrays),
+            _ptr(self._geoms),
+            len(self._geoms),
+            int(source[0]),
+            float(source[1]),
+            float(source[2]),
+            int(target[0]),
+            float(target[1]),
+            float(target[2]),
+            _ptr(self._out),
+        )
+
+    def run(self) -> tuple[int, int]:
+        self._run(*self._args)
+        return int(self._out[0]), int(self._out[1])
+
+
+def liquid_counter(data, geoms, source, target) -> LiquidCounter | None:
+    """A :class:`LiquidCounter`, or None where it cannot be built (numpy counts)."""
+    try:
+        return LiquidCounter(data, geoms, source, target)
+    except NativeUnavailable:
+        return None
+
+
 def native_watch(
     sim: Simulation, keep_out: KeepOut | None, limits: JointLimitWatch
 ) -> NativeWatch | None:

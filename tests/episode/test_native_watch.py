@@ -70,3 +70,22 @@ def test_the_limit_watch_reports_the_same_events_from_its_codes(scene):
         assert a.current == b.current
         events += len(ra) + len(la)
     assert events > 50
+
+
+def test_the_compiled_liquid_count_is_numpys_along_a_pour():
+    """The pour's gauge counts the spheres in C on the episode's data; numpy counts the same
+    on a copy of it, while the liquid leaves the thermos for the mug."""
+    from sctc.episode.episode import Episode
+    from sctc.users import make_user
+
+    ep = Episode("pour_water", make_user("spacemouse", 1), seed=1, max_time_s=14.0)
+    gauge = ep.crit.liquid.gauge
+    assert gauge._count is not None
+    m, copy, seen = ep.sim.model, mujoco.MjData(ep.sim.model), []
+    while ep.advance():
+        if ep.k % 200 == 0:
+            mujoco.mj_copyData(copy, m, ep.sim.data)
+            fast, slow = gauge.measure(ep.sim.data), gauge.measure(copy)
+            assert fast == slow
+            seen.append(fast["in_target"])
+    assert max(seen) > 0.2 and min(seen) == 0.0  # both before and while it pours
