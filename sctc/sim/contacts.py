@@ -33,7 +33,11 @@ _FEW = 32
 _TABLES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
-def _table(model: mujoco.MjModel) -> tuple[_HandTable, dict[str, np.ndarray]]:
+# per object instance: its subtree's geoms, as a mask over the model's geoms and as a set
+_Objects = dict[str, tuple[np.ndarray, frozenset[int]]]
+
+
+def _table(model: mujoco.MjModel) -> tuple[_HandTable, _Objects]:
     """Per model, once: each geom's hand part, and the object subtrees' geom masks."""
     got = _TABLES.get(model)
     if got is None:
