@@ -89,3 +89,15 @@ def test_the_compiled_liquid_count_is_numpys_along_a_pour():
             assert fast == slow
             seen.append(fast["in_target"])
     assert max(seen) > 0.2 and min(seen) == 0.0  # both before and while it pours
+
+
+def test_without_a_seated_user_the_watch_tests_the_joints_only(scene):
+    m, d = scene.model, mujoco.MjData(scene.model)
+    limits = JointLimitWatch(m)
+    nw = NativeWatch(d, None, limits, scene.index.tcp_site)
+    for q in _postures(m, 30):
+        d.qpos[:] = q
+        mujoco.mj_forward(m, d)
+        seen = nw.run()
+        assert seen.pairs == [] and seen.head_distance is None
+        assert seen.codes == limits.codes(d.qpos)
