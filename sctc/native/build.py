@@ -165,6 +165,14 @@ def _compile(cmd: list[str], name: str, every_s: float = 0.5) -> None:
         raise subprocess.CalledProcessError(p.returncode, cmd, out, err)
 
 
+def _cdll(path: Path) -> ctypes.CDLL:
+    """The library at ``path``, loaded; ``NativeUnavailable`` if it does not load."""
+    try:
+        return ctypes.CDLL(str(path))
+    except OSError as exc:  # a library the installed wheels no longer match, say
+        raise NativeUnavailable(f"loading {path} failed: {exc}") from exc
+
+
 def load(cache_dir: Path | None = None) -> ctypes.CDLL:
     """The compiled cycle, loaded, with its functions' C signatures declared."""
     return _open(library(cache_dir))
@@ -172,10 +180,7 @@ def load(cache_dir: Path | None = None) -> ctypes.CDLL:
 
 @functools.cache
 def _open(path: Path) -> ctypes.CDLL:
-    try:
-        dll = ctypes.CDLL(str(path))
-    except OSError as exc:  # a library the installed wheels no longer match, say
-        raise NativeUnavailable(f"loading {path} failed: {exc}") from exc
+    dll = _cdll(path)
     vp, ip, dp = ctypes.c_void_p, ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_void_p)
     dll.sctc_cycle_new.restype = vp
     dll.sctc_cycle_new.argtypes = [
@@ -236,10 +241,7 @@ def load_skill(cache_dir: Path | None = None) -> ctypes.CDLL:
 
 @functools.cache
 def _open_skill(path: Path) -> ctypes.CDLL:
-    try:
-        dll = ctypes.CDLL(str(path))
-    except OSError as exc:
-        raise NativeUnavailable(f"loading {path} failed: {exc}") from exc
+    dll = _cdll(path)
     vp, ip, i, d = ctypes.c_void_p, ctypes.POINTER(ctypes.c_int), ctypes.c_int, ctypes.c_double
     dp = ctypes.POINTER(ctypes.c_void_p)
     dll.sctc_qp_new.restype = vp
@@ -268,10 +270,7 @@ def load_watch(cache_dir: Path | None = None) -> ctypes.CDLL:
 
 @functools.cache
 def _open_watch(path: Path) -> ctypes.CDLL:
-    try:
-        dll = ctypes.CDLL(str(path))
-    except OSError as exc:
-        raise NativeUnavailable(f"loading {path} failed: {exc}") from exc
+    dll = _cdll(path)
     vp, i, d = ctypes.c_void_p, ctypes.c_int, ctypes.c_double
     dll.sctc_watch_new.restype = vp
     # MuJoCo's qpos, geom_xpos, geom_xmat, site_xpos; the geoms; the volumes; the TCP and
