@@ -34,6 +34,8 @@ class EpisodeConfig:
     called at the log rate (100 Hz), for tests and instrumentation. ``vary_seed``: move the
     task's objects within its ``vary`` ranges, drawn from this seed. ``native``: the
     compiled cycle where it can be built. ``rerun``: a rerun recording written there.
+    ``log``: keep the 100 Hz log's rows (``Episode.rec``); False keeps none unless an output
+    folder asks for ``log.npz`` (a study's trial: about 20 us of each 10 ms tick).
     """
 
     max_time_s: float | None = None
@@ -50,6 +52,7 @@ class EpisodeConfig:
     vary_seed: int | None = None
     native: bool = True
     rerun: str | Path | None = None
+    log: bool = True
 
 
 FIELDS = frozenset(f.name for f in dataclasses.fields(EpisodeConfig))

@@ -157,7 +157,7 @@ class Episode(CompiledCycles, Exchange, Watches):
             mcfg = manual or from_skill(skill, task.safety_force)
             self.manual_ctl = ManualControl(H_start, mcfg, closed=bool(self.held))
             self.phase_names = tuple(f"manual:{m}" for m in MODES)
-        self.rec = Recorder(self.phase_names)
+        self.rec = Recorder(self.phase_names, keep=cfg.log or self.out_dir is not None)
         self.n_channels = len(skill.channels) if control == "shared" else 3
         self.cmd = Command((0.0,) * self.n_channels, False)
         self.channels: tuple[float, ...] = self.cmd.channels

@@ -91,10 +91,12 @@ class JointOpen:
     at_least: float
     ever: bool = False
     _adr: int = -1
+    _id: int = -1  # the joint's id (MuJoCo's named accessor costs ~5 us a call)
 
     def bind(self, sim: Simulation) -> None:
         try:
-            self._adr = int(sim.model.joint(self.joint).qposadr[0])
+            j = sim.model.joint(self.joint)
+            self._adr, self._id = int(j.qposadr[0]), int(j.id)
         except KeyError:
             raise ValueError(f"the scene has no joint `{self.joint}`") from None
 
@@ -124,9 +126,15 @@ class OffsetPast:
         for site in (self.of, self.ref):
             if site not in frames:
                 raise ValueError(f"the scene has no frame `{site}`")
+        self._sites = (sim.model.site(self.ref).id, sim.model.site(self.of).id)
 
     def value(self, sim: Simulation) -> float:
-        return self._offset(sim.frame(self.ref), sim.frame(self.of))
+        sites = getattr(self, "_sites", None)
+        if sites is None:
+            return self._offset(sim.frame(self.ref), sim.frame(self.of))
+        # _offset's products, straight from MuJoCo's arrays (no 4x4 poses built)
+        d, (r, o) = sim.data, sites
+        return float((d.site_xpos[o] - d.site_xpos[r]) @ d.site_xmat[r][AXES[self.axis] :: 3])
 
     def value_in(self, f: dict[str, np.ndarray]) -> float:
         """The offset [m] in the frames ``f`` (``Simulation.frames()``)."""
@@ -242,7 +250,7 @@ def seen_outcomes(
     for o, h in zip(items, held):
         if isinstance(o, JointOpen):
             m, d = sim.model, sim.data
-            j = m.joint(o.joint).id
+            j = o._id if o._id >= 0 else m.joint(o.joint).id
             kind = "hinge" if m.jnt_type[j] == 3 else "slide"
             out.append(
                 {

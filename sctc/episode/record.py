@@ -29,10 +29,12 @@ LOG_COLUMNS: tuple[str, ...] = (
 
 
 class Recorder:
-    """Collects rows at the log rate and writes ``log.npz``, ``events.json``, ``metrics.json``."""
+    """Collects rows at the log rate and writes ``log.npz``, ``events.json``, ``metrics.json``.
+    ``keep=False``: :meth:`row` keeps nothing (no one reads the rows); events are kept."""
 
-    def __init__(self, phase_names: tuple[str, ...]) -> None:
+    def __init__(self, phase_names: tuple[str, ...], keep: bool = True) -> None:
         self.phase_names = phase_names
+        self.keep = keep
         self.rows: dict[str, list] = {k: [] for k in LOG_COLUMNS}
         self.events: list[dict] = []
 
@@ -50,6 +52,8 @@ class Recorder:
         liquid: float,
         switch_mode: bool = False,
     ) -> None:
+        if not self.keep:
+            return
         r = self.rows
         r["t"].append(t)
         r["phase_index"].append(phase_index)

@@ -14,6 +14,16 @@ import numpy as np
 import pinocchio as pin
 
 
+def vnorm(x: np.ndarray) -> float:
+    """``float(np.linalg.norm(x))`` (x's unit), bit for bit: its ravel, dot and square root,
+    without its ~3 us of wrapper."""
+    v = np.asarray(x)
+    if v.dtype != np.float64:
+        return float(np.linalg.norm(v))
+    v = v.ravel(order="K")
+    return math.sqrt(v.dot(v))
+
+
 def skew(w: np.ndarray | Sequence[float]) -> np.ndarray:
     """The 3x3 cross-product matrix of ``w``: ``skew(w) @ v == w x v``."""
     return pin.skew(np.asarray(w, dtype=float))
@@ -120,7 +130,7 @@ def limit_step(
     if dx * dx + dy * dy + dz * dz <= (0.999 * max_lin) ** 2 and c >= math.cos(0.999 * max_ang):
         return B, False
     d = difference(A, B)
-    nl, na = float(np.linalg.norm(d[:3])), float(np.linalg.norm(d[3:]))
+    nl, na = vnorm(d[:3]), vnorm(d[3:])
     scale = min(1.0, max_lin / nl if nl > 0 else 1.0, max_ang / na if na > 0 else 1.0)
     if scale >= 1.0:
         return B, False

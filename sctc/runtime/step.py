@@ -89,8 +89,8 @@ class BoundSkill:
             Projector(p, self.P, self.H_prev, config.projection, f, native_qp=native)
             for p, f in zip(skill.phases, fns)
         ]
-        self._guards = []
-        self._guard_arrays = []
+        self._guards, self._guard_arrays = [], []
+        self._drive_goals: dict[int, tuple[np.ndarray, list]] = {}  # phase -> (out, buffer)
         for p, f in zip(skill.phases, fns):
             gf = (f or p.functions)["guards"]
             first = np.zeros(1)
@@ -129,10 +129,15 @@ class BoundSkill:
     def drive_goal(self) -> np.ndarray | None:
         """Where the current phase's ``auto drive`` parks the chair (4x4 world, from the
         perceived objects), or None if the phase does not drive it."""
-        f = self.skill.phases[self.phase_index].functions.get("drive_goal")
-        if f is None:
-            return None
-        return np.array(f(self.H_prev, self.P)).reshape(4, 4, order="F")
+        out = self._drive_goals.get(self.phase_index)  # bound once (from numpy: ~40 us a call)
+        if out is None:
+            f = self.skill.phases[self.phase_index].functions.get("drive_goal")
+            if f is None:
+                return None
+            out = self._drive_goals[self.phase_index] = (np.zeros(16), [])
+            out[1].extend(bind_buffers(f, (self.H_prev, self.P), (out[0],)))
+        out[1][1]()
+        return out[0].reshape(4, 4, order="F").copy()
 
     def drive_arrived(self, arrived: bool) -> None:
         """The chair stands at the drive's goal (``auto done`` from the next cycle on)."""

@@ -10,7 +10,7 @@ from sctc.study.backends import get_backend
 from sctc.study.results import ResultsFile, pending
 from sctc.study.summary import aggregate
 from sctc.study.table import PAPER
-from sctc.study.trials import CONTROLS, DEFAULT_TASKS, key_of, plan, shard
+from sctc.study.trials import CONTROLS, DEFAULT_TASKS, key_of, longest_first, plan, shard
 
 ProgressFn = Callable[[int, int, dict], None]
 
@@ -51,7 +51,7 @@ def run_study(
     done = stream.done() if stream is not None else {}
     keys = {t.key for t in todo}
     records = [r for k, r in done.items() if k in keys]
-    left = pending(todo, done)
+    left = longest_first(pending(todo, done))
 
     def on_done(rec: dict) -> None:
         records.append(rec)

@@ -4,7 +4,6 @@ trial run in whichever process (:func:`run_trial`)."""
 from __future__ import annotations
 
 import math
-import tempfile
 import traceback
 from collections.abc import Sequence
 from pathlib import Path
@@ -101,6 +100,31 @@ def plan(
     return out
 
 
+def longest_first(todo: Sequence[Trial]) -> list[Trial]:
+    """``todo`` in the order a pool of workers finishes soonest: the trials expected to run
+    longest first (the episode's time limit, doubled under manual control, which takes the
+    longer), so that no worker starts a long trial while the others run out of work."""
+    limits: dict[str, float] = {}
+
+    def expected(t: Trial) -> float:
+        if t.task not in limits:
+            limits[t.task] = _timeout(t.task)
+        limit = t.max_time_s if t.max_time_s is not None else limits[t.task]
+        return limit * (2.0 if t.control == "manual" else 1.0)
+
+    return sorted(todo, key=expected, reverse=True)
+
+
+def _timeout(task: str) -> float:
+    """A task's time limit [s]; 0 where it does not resolve (its trials say why)."""
+    from sctc.episode.prepare import resolve_task
+
+    try:
+        return float(resolve_task(task).timeout_s)
+    except Exception:  # noqa: BLE001 - the trial itself reports the task's error
+        return 0.0
+
+
 def parse_shard(text: str) -> tuple[int, int]:
     """``"K/N"`` (1 <= K <= N) as (K, N); ``ValueError`` says the form."""
     k, sep, n = text.partition("/")
@@ -133,12 +157,9 @@ def run_trial(trial: Trial) -> dict:
             max_time_s=trial.max_time_s,
             pose_error=trial.pose_error,
             vary_seed=trial.seed if trial.vary else None,
+            log=trial.out_dir is not None,  # a trial without files keeps no log rows
         )
-        if trial.out_dir is None:
-            with tempfile.TemporaryDirectory(prefix="sctc-study-") as d:
-                res = run_episode(trial.task, user, trial.control, trial.seed, d, cfg)
-        else:
-            res = run_episode(trial.task, user, trial.control, trial.seed, trial.out_dir, cfg)
+        res = run_episode(trial.task, user, trial.control, trial.seed, trial.out_dir, cfg)
         m = res.metrics
         rec.update(
             success=bool(res.success),

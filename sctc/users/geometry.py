@@ -9,6 +9,8 @@ from collections.abc import Mapping
 import numpy as np
 from numpy.linalg import _umath_linalg
 
+from sctc.geometry.spatial import vnorm
+
 # Weight of the rotation rows in the least squares [m/rad]: 1 rad/s counts like 0.1 m/s.
 ROT_WEIGHT = 0.1
 
@@ -94,5 +96,5 @@ def _weights(rot_weight: float) -> np.ndarray:
 
 def saturate(v: np.ndarray, vmax: float) -> np.ndarray:
     """``v`` scaled down to norm ``vmax`` if longer."""
-    n = float(np.linalg.norm(v))
+    n = vnorm(v)
     return v if n <= vmax or n == 0 else v * (vmax / n)

@@ -29,7 +29,7 @@ import zlib
 
 import numpy as np
 
-from sctc.geometry.spatial import euler_of, euler_pose
+from sctc.geometry.spatial import euler_of, euler_pose, vnorm
 from sctc.users.geometry import cross3, saturate
 from sctc.users.intents import Intent, Z, hand, lag
 
@@ -120,7 +120,7 @@ class View:
             z = up[:3, 2]
             d = toward[:3, 3] - src[:3, 3]
             x = d - z * (d @ z)
-            n = float(np.linalg.norm(x))
+            n = vnorm(x)
             x = x / n if n > 1e-9 else up[:3, 0]
             H = np.eye(4)
             H[:3, 0], H[:3, 1], H[:3, 2], H[:3, 3] = x, cross3(z, x), z, body[:3, 3]
@@ -135,7 +135,7 @@ class View:
             if c is None:
                 return None
             w = np.asarray(E["weights"], float)
-            return float(np.linalg.norm(w * c[0]))
+            return vnorm(w * c[0])
         if k == "angle":
             a, b = self.frame(E["a"]), self.frame(E["b"])
             if a is None or b is None:
@@ -311,7 +311,7 @@ class GoalIntent:
             return Z, False
         comp, dirs, _ = got
         goal = max(self.aim * threshold, threshold - self.inside)  # well inside, not at 0
-        dist = float(np.linalg.norm(comp))
+        dist = vnorm(comp)
         if dist <= goal:
             return Z, True
         err = -(dirs.T @ comp) * (1.0 - goal / dist)
@@ -344,20 +344,20 @@ class GoalIntent:
         d = np.asarray(o.get("direction") or (0.0, 0.0, 0.0), float)
         if o["kind"] == "joint" and o.get("type") == "hinge":
             d = cross3(np.asarray(o["axis"], float), p - np.asarray(o["anchor"], float))
-        n = float(np.linalg.norm(d))
+        n = vnorm(d)
         return d / n * self.speed if n > 1e-9 else Z
 
     def _guarded(self, obs, p: np.ndarray, v: np.ndarray, t: float) -> Intent:
         """``v``, unless the hand trails its target along it (it pushes against something):
         then wait. A hand that has not moved for ``stall_s`` while the user wanted motion is
         stalled: the user backs off for ``back_s`` and re-aims."""
-        n = float(np.linalg.norm(v))
+        n = vnorm(v)
         if n <= 1e-9:
             self._stall_since = None
             return Intent(p, Z, Z)
         if self._stall_since is None:
             self._stall_since, self._stall_at = t, p.copy()
-        elif float(np.linalg.norm(p - self._stall_at)) > self.still_m:
+        elif vnorm(p - self._stall_at) > self.still_m:
             self._stall_since, self._stall_at = t, p.copy()
         elif t - self._stall_since > self.stall_s:
             self._stall_since = None

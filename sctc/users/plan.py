@@ -29,7 +29,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
-from sctc.geometry.spatial import rotation_error
+from sctc.geometry.spatial import rotation_error, vnorm
 from sctc.users.geometry import channels_for, ee_twist, saturate
 from sctc.users.goal import GoalIntent, View, ViewError
 from sctc.users.intents import V_MAX, W_MAX, Intent, Z, hand
@@ -103,6 +103,7 @@ class PlanIntent:
         self._waiting = False  # the hand fell behind: the plan waits for it
         self._chair_prev: np.ndarray | None = None
         self._parking: Parking | None = None
+        self._boxes: dict[int, tuple[float, float]] = {}  # phase -> follow box's x bounds [m]
         self._arrived = False
         self._gripped: str | None = None  # the last grip the user finished
         self.want: Want | None = None
@@ -189,10 +190,10 @@ class PlanIntent:
         S = rt.target_pose
         e_p = S[:3, 3] - P[:3, 3]
         e_r = rotation_error(P[:3, :3], S[:3, :3])
-        np_, nr = float(np.linalg.norm(e_p)), float(np.linalg.norm(e_r))
+        np_, nr = vnorm(e_p), vnorm(e_r)
         # the commanded target leading the hand: where it does not follow, something blocks it
         lead = np.asarray(obs.target_pose, float)[:3, 3] - P[:3, 3]
-        n_lead = float(np.linalg.norm(lead))
+        n_lead = vnorm(lead)
         pressing = n_lead > self.max_lag  # the hand meets resistance
         # the mode in hand sets how far the other part may lag: a switch costs dead time, so
         # while rotating the user lets the position wait a little longer, and the other way
@@ -286,10 +287,14 @@ class PlanIntent:
         if not wb.get("enabled"):
             return None
         S = rt.target_pose
-        p = np.linalg.inv(chair) @ np.append(S[:3, 3], 1.0)
-        lo = np.array([_num(x) for x in wb.get("lo", (-math.inf,) * 3)])
-        hi = np.array([_num(x) for x in wb.get("hi", (math.inf,) * 3)])
-        out = float(p[0] - hi[0]) if p[0] > hi[0] else float(p[0] - lo[0]) if p[0] < lo[0] else 0.0
+        p = np.linalg.inv(chair) @ np.array([S[0, 3], S[1, 3], S[2, 3], 1.0])
+        box = self._boxes.get(rt.phase_index)
+        if box is None:  # the follow box's x bounds [m], once per phase
+            lo, hi = (wb.get(k, (s * math.inf,) * 3)[0] for k, s in (("lo", -1), ("hi", 1)))
+            box = self._boxes[rt.phase_index] = (_num(lo), _num(hi))
+        lo0, hi0 = box
+        x = float(p[0])
+        out = x - hi0 if x > hi0 else x - lo0 if x < lo0 else 0.0
         if abs(out) < self.box_m:
             return None
         fwd = max(-self.drive_speed, min(self.drive_speed, self.drive_gain * out))

@@ -81,3 +81,31 @@ def test_the_chair_lines_up_with_the_doorway(tmp_path):
     rel0 = np.linalg.inv(poses[0][0]) @ poses[0][1]
     rel1 = np.linalg.inv(poses[-1][0]) @ poses[-1][1]
     assert np.linalg.norm(rel1[:3, 3] - rel0[:3, 3]) < 0.03
+
+
+def test_the_drive_goal_is_the_compiled_functions_value(tmp_path):
+    from sctc.codegen.compile import compile_skill
+    from sctc.runtime.step import World, bind
+
+    (tmp_path / "line_up.sct").write_text(SKILL)
+    skill = compile_skill(check_file(tmp_path / "line_up.sct").skill)
+    rng = np.random.default_rng(5)
+    f = skill.phases[skill.phase_index("line_up")].functions["drive_goal"]
+    seen = set()
+    for _ in range(5):
+        H = np.eye(4)
+        H[:3, 3] = rng.uniform(-1.0, 1.0, 3)
+        H_ee = np.eye(4)
+        H_ee[:3, 3] = rng.uniform(0.2, 0.8, 3)
+        rt = bind(skill, World(objects={"doorway": H}), H_ee)
+        for _ in range(3):  # the bound buffer reads the runtime's arrays at each call
+            goal = rt.drive_goal()
+            want = np.array(f(rt.H_prev, rt.P)).reshape(4, 4, order="F")
+            assert goal is not None and goal.tobytes() == want.tobytes()
+            seen.add(goal.tobytes())
+            H_ee[:3, 3] += 0.05
+            rt.move_target(H_ee)
+            rt.P[rt.layout.object_pose("doorway") + 12] += 0.1  # the doorway's x [m]
+    assert len(seen) == 15  # the doorway moved between calls, and the goal with it
+    rt.phase_index = skill.phase_index("done")
+    assert rt.drive_goal() is None

@@ -126,3 +126,22 @@ def test_pour_with_the_liquid_sampled_compiled_equals_python():
     assert np.array_equal(a.sim.data.qpos, b.sim.data.qpos)
     assert np.array_equal(a.sim.model.geom_pos, b.sim.model.geom_pos)  # the spheres drawn
     assert np.array_equal(a.sim.data.xfrc_applied, b.sim.data.xfrc_applied)
+
+
+def test_an_episode_without_its_log_rows_runs_the_same(tmp_path):
+    """``log=False`` (a study's trial without files) keeps no rows and changes nothing else;
+    an output folder still gets its ``log.npz``."""
+    a = _run(True, max_time_s=2.0)
+    b = Episode("open_drawer", make_user("semg", 1), seed=1, max_time_s=2.0, log=False)
+    while b.advance():
+        pass
+    assert len(a.rec.rows["t"]) == 200 and all(not v for v in b.rec.rows.values())
+    assert a.rec.events == b.rec.events and a.k == b.k
+    assert np.array_equal(a.sim.data.qpos, b.sim.data.qpos) and a.effort == b.effort
+    c = Episode(
+        "open_drawer", make_user("semg", 1), seed=1, out_dir=tmp_path, max_time_s=0.5, log=False
+    )
+    while c.advance():
+        pass
+    c.finish()
+    assert len(np.load(tmp_path / "log.npz")["t"]) == 50

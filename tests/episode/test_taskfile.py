@@ -241,3 +241,20 @@ def test_a_broken_task_file_leaves_the_others_and_says_why(tmp_path, monkeypatch
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     assert r.returncode != 0 and "task `half_written` does not load" in r.stderr
     assert "half_written.yaml:2:8" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_an_offset_is_read_from_mujocos_arrays_as_from_the_frames():
+    import mujoco
+    import numpy as np
+
+    sim = Simulation(load_scene("door"))
+    ref = next(n for n in sim.frames() if n.startswith("door."))
+    rng = np.random.default_rng(3)
+    for axis in ("x", "y", "z"):
+        o = OffsetPast("ee.tcp", ref, axis, 0.1)
+        assert o.value(sim) == o.value_in(sim.frames())  # unbound: through the 4x4 poses
+        o.bind(sim)
+        for _ in range(20):
+            sim.data.qpos[:] += rng.normal(scale=0.05, size=sim.data.qpos.shape)
+            mujoco.mj_kinematics(sim.model, sim.data)
+            assert o.value(sim) == o.value_in(sim.frames())  # to the bit

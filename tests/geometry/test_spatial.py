@@ -82,3 +82,14 @@ def test_wrap_angle():
         w = spatial.wrap_angle(a)
         assert -math.pi <= w < math.pi
         assert math.isclose(math.cos(w), math.cos(a), abs_tol=1e-12)
+
+
+def test_vnorm_is_numpys_norm_to_the_bit():
+    for _ in range(300):
+        x = RNG.normal(size=int(RNG.integers(1, 9))) * 10.0 ** RNG.uniform(-8, 8)
+        assert spatial.vnorm(x) == float(np.linalg.norm(x))
+    H = RNG.normal(size=(4, 4))
+    for v in (H[:3, 3], H[:, 1], H[::-1, 2], H, H.T):  # strided, reversed, 2-D (Frobenius)
+        assert spatial.vnorm(v) == float(np.linalg.norm(v))
+    assert spatial.vnorm(np.array([3, 4])) == 5.0  # integers: numpy's own norm
+    assert math.isnan(spatial.vnorm(np.array([1.0, np.nan])))

@@ -138,3 +138,17 @@ def test_a_varied_trial_moves_the_objects_and_records_where():
             "placement_offsets"
         ][0]
     )
+
+
+def test_the_longest_trials_are_started_first():
+    from sctc.study.trials import longest_first
+
+    todo = study.plan(["open_drawer", "pour_water", "open_door"], 2, ["semg"])
+    order = [(t.task, t.control) for t in longest_first(todo)]
+    # the time limit (door 240 s, pour 180 s, drawer 120 s), doubled under manual control
+    assert order[:2] == [("open_door", "manual")] * 2
+    assert order[-2:] == [("open_drawer", "shared")] * 2
+    assert sorted(longest_first(todo)) == sorted(todo)  # every trial, once
+    capped = [t._replace(max_time_s=1.0) if t.task == "open_door" else t for t in todo]
+    assert longest_first(capped)[-1].task == "open_door"  # its cap, not the task's
+    assert longest_first([study.Trial("no_such_task", "shared", "semg", 0)])
