@@ -88,7 +88,19 @@ def load_skill(task: TaskSpec, world: WorldFile, db: ObjectDB) -> CompiledSkill:
     if res.skill is None:
         text = render_text(sorted(res.diagnostics, key=sort_key), res.sources).rstrip()
         raise EpisodeError(f"skill {path} does not compile for this world:\n{text}")
-    return compile_skill(res.skill)
+    got = _COMPILED.get(res.skill)
+    if got is None:
+        if len(_COMPILED) >= _MAX_COMPILED:
+            _COMPILED.clear()
+        got = _COMPILED[res.skill] = compile_skill(res.skill)
+    return got
+
+
+# the skills compiled in this process, by their lowered form (a frozen, hashable IR that
+# holds all a compilation depends on): a study compiles each task's skill once per worker
+# (a door's compile takes about 0.17 s of its trial's 0.34 s of set-up)
+_COMPILED: dict[object, CompiledSkill] = {}
+_MAX_COMPILED = 32
 
 
 def _bind_native(skill, world, H_start, cfg):

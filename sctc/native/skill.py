@@ -22,6 +22,7 @@ import shutil
 import subprocess
 import tempfile
 import time
+import weakref
 from pathlib import Path
 from typing import TYPE_CHECKING, NamedTuple
 
@@ -99,12 +100,25 @@ def _library(skill: CompiledSkill, cache_dir: Path | None) -> Path:
 def skill_functions(skill: CompiledSkill, cache_dir: Path | None = None) -> SkillLibrary:
     """The phases' ``start``, ``iter`` and ``guards`` functions compiled to C (once per
     machine, cached by a hash of the generated source); ``NativeUnavailable`` without a C
-    compiler."""
+    compiler. Kept per skill object while it lives (its C source is generated to be hashed,
+    ~45 ms for the door's)."""
+    key = (id(skill), cache_dir)
+    got = _LIBRARIES.get(key)
+    if got is not None and got[0]() is skill:
+        return got[1]
     lib = _library(skill, cache_dir)
     fns = tuple(
         {k: ca.external(p.functions[k].name(), str(lib)) for k in KINDS} for p in skill.phases
     )
-    return SkillLibrary(lib, fns)
+    out = SkillLibrary(lib, fns)
+    _LIBRARIES[key] = (weakref.ref(skill), out)
+    weakref.finalize(skill, _LIBRARIES.pop, key, None)
+    return out
+
+
+# skill_functions' results by the skill object they were built for (a CompiledSkill holds
+# dicts, so it cannot key a WeakKeyDictionary): the entry goes with the skill
+_LIBRARIES: dict[tuple[int, Path | None], tuple[weakref.ref, SkillLibrary]] = {}
 
 
 def _ptr(a: np.ndarray) -> int:

@@ -56,3 +56,31 @@ def test_the_compiled_settling_leaves_the_state_the_python_one_does(monkeypatch)
     assert a.time == b.time > 2.0
     for name in ("qpos", "qvel", "act", "qacc_warmstart", "xfrc_applied"):
         assert np.array_equal(getattr(a, name), getattr(b, name)), name
+
+
+def test_a_skill_is_compiled_once_per_process_and_again_when_it_changes(monkeypatch, tmp_path):
+    import dataclasses
+
+    from sctc.episode import prepare
+    from sctc.native.skill import skill_functions
+
+    task, w = _drawer()
+    db = prepare.load_db()
+    calls = []
+    compile_skill = prepare.compile_skill
+    monkeypatch.setattr(prepare, "_COMPILED", {})
+    monkeypatch.setattr(
+        prepare, "compile_skill", lambda s: calls.append(s.name) or compile_skill(s)
+    )
+    a, b = prepare.load_skill(task, w, db), prepare.load_skill(task, w, db)
+    assert a is b and calls == ["open_drawer"]
+    # its compiled C functions too, for as long as the skill lives
+    assert skill_functions(a) is skill_functions(a)
+    # the same skill in another file (its source spans differ) is compiled anew
+    src = prepare.skills_dir() / "open_drawer.sct"
+    (tmp_path / "open_drawer.sct").write_text(src.read_text())
+    c = prepare.load_skill(
+        dataclasses.replace(task, skill=str(tmp_path / "open_drawer.sct")), w, db
+    )
+    assert c is not a and len(calls) == 2
+    assert [p.name for p in c.phases] == [p.name for p in a.phases]
