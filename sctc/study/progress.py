@@ -16,11 +16,29 @@ class ProgressBar:
         self.t0 = time.perf_counter()
         self.ok = 0
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
+        self._costs: dict[tuple, float] = {}
+        self._left = 0.0  # the expected cost of the trials still to run
+
+    def planned(self, costs: dict[tuple, float]) -> None:
+        """The trials about to run and their expected costs (``Trial.key`` -> weight,
+        ``sctc.study.trials.expected_costs``): the ETA weighs what is left by them, as the
+        longest trials run first."""
+        self._costs = dict(costs)
+        self._left = sum(self._costs.values())
 
     def __call__(self, done: int, total: int, rec: dict) -> None:
+        from sctc.study.trials import key_of
+
         self.ok += bool(rec.get("success"))
         el = time.perf_counter() - self.t0
         eta = el / done * (total - done) if done else math.nan
+        if self._costs:
+            all_ = sum(self._costs.values())
+            self._left -= self._costs.get(key_of(rec), 0.0)
+            if all_ > self._left > 0.0:
+                eta = el * self._left / (all_ - self._left)
+            elif self._left <= 0.0:
+                eta = 0.0
         t = rec.get("time_s")
         ts = "-" if t is None or (isinstance(t, float) and math.isnan(t)) else f"{t:.1f} s"
         what = (

@@ -10,7 +10,15 @@ from sctc.study.backends import get_backend
 from sctc.study.results import ResultsFile, pending
 from sctc.study.summary import aggregate
 from sctc.study.table import PAPER
-from sctc.study.trials import CONTROLS, DEFAULT_TASKS, key_of, longest_first, plan, shard
+from sctc.study.trials import (
+    CONTROLS,
+    DEFAULT_TASKS,
+    expected_costs,
+    key_of,
+    longest_first,
+    plan,
+    shard,
+)
 
 ProgressFn = Callable[[int, int, dict], None]
 
@@ -52,6 +60,8 @@ def run_study(
     keys = {t.key for t in todo}
     records = [r for k, r in done.items() if k in keys]
     left = longest_first(pending(todo, done))
+    if progress is not None and hasattr(progress, "planned"):  # a weighted ETA (ProgressBar)
+        progress.planned(expected_costs(left))
 
     def on_done(rec: dict) -> None:
         records.append(rec)

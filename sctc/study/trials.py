@@ -104,15 +104,21 @@ def longest_first(todo: Sequence[Trial]) -> list[Trial]:
     """``todo`` in the order a pool of workers finishes soonest: the trials expected to run
     longest first (the episode's time limit, doubled under manual control, which takes the
     longer), so that no worker starts a long trial while the others run out of work."""
-    limits: dict[str, float] = {}
+    costs = expected_costs(todo)
+    return sorted(todo, key=lambda t: costs[t.key], reverse=True)
 
-    def expected(t: Trial) -> float:
+
+def expected_costs(todo: Sequence[Trial]) -> dict[tuple, float]:
+    """Each trial's expected cost (its :attr:`Trial.key` -> a relative weight): the
+    episode's time limit [s], doubled under manual control."""
+    limits: dict[str, float] = {}
+    out = {}
+    for t in todo:
         if t.task not in limits:
             limits[t.task] = _timeout(t.task)
         limit = t.max_time_s if t.max_time_s is not None else limits[t.task]
-        return limit * (2.0 if t.control == "manual" else 1.0)
-
-    return sorted(todo, key=expected, reverse=True)
+        out[t.key] = limit * (2.0 if t.control == "manual" else 1.0)
+    return out
 
 
 def _timeout(task: str) -> float:

@@ -152,3 +152,29 @@ def test_the_longest_trials_are_started_first():
     capped = [t._replace(max_time_s=1.0) if t.task == "open_door" else t for t in todo]
     assert longest_first(capped)[-1].task == "open_door"  # its cap, not the task's
     assert longest_first([study.Trial("no_such_task", "shared", "semg", 0)])
+
+
+def test_the_eta_weighs_the_trials_left_by_their_expected_cost(monkeypatch):
+    import io
+    import re
+
+    from sctc.study import progress as prog
+    from sctc.study.trials import expected_costs, longest_first
+
+    todo = longest_first(study.plan(["open_drawer", "open_door"], 1, ["semg"]))
+    costs = expected_costs(todo)  # door manual 480, door shared 240, drawer 240, 120
+    assert [costs[t.key] for t in todo] == [480.0, 240.0, 240.0, 120.0]
+    clock = iter([0.0, 48.0, 72.0, 96.0, 108.0])  # each trial as long as its cost / 10
+    monkeypatch.setattr(prog.time, "perf_counter", lambda: next(clock))
+    out = io.StringIO()
+    bar = prog.ProgressBar(out)
+    bar.planned(costs)
+    for i, t in enumerate(todo, 1):
+        bar(
+            i,
+            len(todo),
+            _rec(t.task, t.control, True, 10.0) | {"seed": t.seed, "profile": t.profile},
+        )
+    etas = [float(x) for x in re.findall(r"ETA ([0-9.]+) min", out.getvalue())]
+    # 48 s for the first 480 of 1080: 60 s left (an unweighted ETA would say 144 s)
+    assert etas == [1.0, 0.6, 0.2, 0.0]
