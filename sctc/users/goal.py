@@ -79,6 +79,10 @@ class View:
         self.frames, self.roles = obs.frames, dict(getattr(obs, "roles", {}) or {})
         self.error = error
         self._seen: dict[int, np.ndarray | None] = {}  # this tick's frames, by description
+        # this tick's values and distance components, by expression (the exits' conditions
+        # are judged twice a decision: to pick an alternative, then to act on it)
+        self._values: dict[int, float | None] = {}
+        self._comps: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray] | None] = {}
 
     def frame(self, F: dict | None) -> np.ndarray | None:
         if F is None:
@@ -129,6 +133,12 @@ class View:
 
     # ------------------------------------------------------------------ expressions
     def value(self, E: dict) -> float | None:
+        key = id(E)
+        if key not in self._values:
+            self._values[key] = self._value(E)
+        return self._values[key]
+
+    def _value(self, E: dict) -> float | None:
         k = E.get("kind")
         if k == "distance":
             c = self._components(E)
@@ -154,6 +164,12 @@ class View:
     def _components(self, E: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """The distance's selected components of a relative to b, the world direction of
         each (rows), and a's world position."""
+        key = id(E)
+        if key not in self._comps:
+            self._comps[key] = self._components_now(E)
+        return self._comps[key]
+
+    def _components_now(self, E: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         a, b = self.frame(E["a"]), self.frame(E["b"])
         if a is None or b is None:
             return None

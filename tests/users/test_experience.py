@@ -48,3 +48,27 @@ def test_a_user_spec_takes_an_experience_level():
         make_user("semg@guru")
     with pytest.raises(ValueError, match="experience level"):
         make_user("device:spacemouse@novice")
+
+
+def test_a_view_judges_each_expression_once_a_tick(monkeypatch):
+    obs = _obs()
+    obs.frames["ee.tcp"] = np.eye(4)
+    E = {
+        "kind": "distance",
+        "a": {"kind": "ee", "frame": "tcp", "offset": None},
+        "b": {"kind": "world", "role": "d", "offset": None},
+        "dofs": ["x", "y", "z"],
+        "weights": [1.0, 1.0, 1.0],
+    }
+    calls = []
+    now = View._components_now
+    monkeypatch.setattr(View, "_components_now", lambda self, e: calls.append(1) or now(self, e))
+    v = View(obs)
+    d = v.value(E)
+    assert d == v.value(E) == float(np.linalg.norm(obs.frames["door.origin"][:3, 3]))
+    comp, dirs, at = v._components(E)
+    assert len(calls) == 1  # the value and the motion towards it share one computation
+    assert np.array_equal(comp, -obs.frames["door.origin"][:3, 3]) and np.array_equal(
+        at, np.zeros(3)
+    )
+    assert View(obs).value(E) == d and len(calls) == 2  # the next tick's view sees anew
