@@ -81,6 +81,12 @@ def run(args) -> int:
     except (ValueError, RuntimeError) as exc:
         print(f"sctc study: error: {exc}", file=sys.stderr)
         return 2
+    tm = result["timing"]
+    print(
+        f"study: {tm['trials_run']} trials run in {tm['wall_time_s'] / 60:.1f} min of wall time, "
+        f"{tm['cpu_time_s']:.0f} s of CPU, the episodes {tm['episodes_wall_time_s']:.0f} s",
+        file=sys.stderr,
+    )
     if args.report:
         from sctc.study.report import write_report
 

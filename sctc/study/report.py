@@ -150,6 +150,17 @@ def _table(head, body) -> str:
     return f"<table><thead><tr>{h}</tr></thead><tbody>{b}</tbody></table>"
 
 
+def _timing(tm: dict | None) -> str:
+    """The run's own cost, as a paragraph ('' for a result without it)."""
+    if not tm:
+        return ""
+    return (
+        f"<p>This run: {tm['trials_run']} trial(s) in {tm['wall_time_s'] / 60:.1f} min of wall"
+        f" time, {tm['cpu_time_s']:.0f} s of CPU; the episodes themselves"
+        f" {tm['episodes_wall_time_s']:.0f} s of wall time.</p>"
+    )
+
+
 def render(result: dict) -> str:
     """The report's HTML."""
     cfg = result.get("config", {})
@@ -187,6 +198,7 @@ def render(result: dict) -> str:
         f" vary {cfg.get('vary')}; backend {_j([cfg.get('backend')])}. Times are "
         "simulated seconds. Every trial counts: success rates carry 95 % Wilson intervals; "
         "<em>all</em> is the median with each failure counted at its timeout.</p>",
+        _timing(result.get("timing")),
         "<div class='row'><div><h2>This study</h2>",
         _table(HEAD[:-1], [r[:-1] for r in rows(result)]),
         "</div><div><h2>The paper's Table I</h2>",

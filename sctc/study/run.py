@@ -3,6 +3,8 @@ run the rest on a backend, stream each record as it finishes, then aggregate."""
 
 from __future__ import annotations
 
+import os
+import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -42,7 +44,8 @@ def run_study(
     shard_of: tuple[int, int] | None = None,
 ) -> dict:
     """Run the study; returns :func:`~sctc.study.summary.aggregate`'s dict plus
-    ``"trials"`` (every record, in plan order), ``"config"`` and ``"paper"``.
+    ``"trials"`` (every record, in plan order), ``"config"``, ``"paper"`` and ``"timing"``
+    (this run's trials, wall time [s], CPU time [s] and the episodes' own wall time [s]).
 
     ``progress(done, total, record)`` after each trial; ``workers``: local processes or Ray
     CPUs (``1``: in this process); ``max_time_s`` [s] caps each episode (default: the task's
@@ -52,6 +55,7 @@ def run_study(
     (``address``: a Ray cluster's); ``results``: a JSON Lines file each record is appended to
     as it finishes, and from which a rerun takes the trials already done; ``shard_of``:
     ``(K, N)``, only the K-th of N interleaved shards."""
+    t0, cpu0 = time.perf_counter(), _cpu_s()
     todo = plan(tasks, trials, profiles, controls, seed, max_time_s, out_dir, pose_error, vary)
     if shard_of is not None:
         todo = shard(todo, *shard_of)
@@ -70,7 +74,9 @@ def run_study(
         if progress is not None:
             progress(len(records), len(todo), rec)
 
+    n_done = len(records)
     get_backend(backend)(left, workers, on_done, address=address)
+    ran = records[n_done:]
     order = {t.key: i for i, t in enumerate(todo)}
     records.sort(key=lambda r: order.get(key_of(r), len(order)))
     out = aggregate(records)
@@ -89,4 +95,17 @@ def run_study(
         "resumed": len(records) - len(left),
     }
     out["paper"] = PAPER
+    out["timing"] = {  # this run's own cost (the trials a results file held cost nothing)
+        "trials_run": len(ran),
+        "wall_time_s": round(time.perf_counter() - t0, 2),
+        # this process and its finished local workers (a Ray cluster's CPUs are not counted)
+        "cpu_time_s": round(_cpu_s() - cpu0, 2),
+        "episodes_wall_time_s": round(sum(float(r.get("wall_time_s") or 0.0) for r in ran), 2),
+    }
     return out
+
+
+def _cpu_s() -> float:
+    """User and system CPU time [s] of this process and its waited-for children."""
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system

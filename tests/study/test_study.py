@@ -178,3 +178,15 @@ def test_the_eta_weighs_the_trials_left_by_their_expected_cost(monkeypatch):
     etas = [float(x) for x in re.findall(r"ETA ([0-9.]+) min", out.getvalue())]
     # 48 s for the first 480 of 1080: 60 s left (an unweighted ETA would say 144 s)
     assert etas == [1.0, 0.6, 0.2, 0.0]
+
+
+def test_a_study_reports_what_it_cost():
+    res = study.run_study(["no_such_task"], trials=2, profiles=["semg"], workers=1)
+    tm = res["timing"]
+    assert tm["trials_run"] == 4 and tm["wall_time_s"] >= 0.0 and tm["cpu_time_s"] >= 0.0
+    assert tm["episodes_wall_time_s"] == 0.0  # errors, no episode ran
+    from sctc.study.report import render
+
+    page = render(res)
+    assert "This run: 4 trial(s) in 0.0 min of wall time" in page
+    assert "This run" not in render({k: v for k, v in res.items() if k != "timing"})
