@@ -171,7 +171,9 @@ def test_bench_quick_episodes_run_the_compiled_cycle():
         assert e["compiled_realtime_factor"] > e["realtime_factor"], (task, e)
         # the Python a tick runs, by part: every part ran, and the parts are within the whole
         parts = e["python_parts_us_per_tick"]
-        assert set(parts) == {"user", "observation", "watch", "log", "perception"}, parts
-        assert all(v > 0 for v in parts.values()), (task, parts)
+        base = {"user", "observation", "watch", "log", "perception", "runtime", "outcomes"}
+        # the liquid's exchange where the scene has a liquid
+        assert set(parts) - {"results"} == base | ({"liquid"} if task == "pour_water" else set())
+        assert all(v > 0 for k, v in parts.items() if k != "results"), (task, parts)
         assert sum(parts.values()) < e["python_us_per_tick"], (task, parts)
     assert len(format_lines(sec, quick=True)) == 3 * len(TASKS)

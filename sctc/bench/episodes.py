@@ -34,22 +34,37 @@ def _bare_step_s(model: mujoco.MjModel, states: list[mujoco.MjData]) -> float:
     return total / max(n, 1)
 
 
-# the Python a tick runs, by part: (the episode's attribute holding it or None, the method)
+# the Python a tick runs, by part: (the episode's attribute holding it, dotted, or None; the
+# method). None of them calls another; a part whose owner an episode lacks is left out.
 PARTS = {
     "user": ("user", "act"),
     "observation": (None, "observation"),
     "watch": (None, "_watch"),
     "log": ("rec", "row"),
     "perception": ("sim", "frames"),
+    "runtime": ("rt", "begin"),  # the runtime's input and world update, before a cycle
+    "outcomes": ("crit", "done"),
+    "results": (None, "_sync"),  # the compiled cycle's output copied back
+    "liquid": ("sim.liquid", "_exchange"),  # a block's exchange, its wait for the thread
 }
 
 
+def _owner(ep, path: str | None):
+    obj = ep
+    for name in path.split(".") if path else ():
+        obj = getattr(obj, name, None)
+    return obj
+
+
 def _timed_parts(ep) -> dict[str, float]:
-    """Time [s] spent in each of :data:`PARTS`, accumulated as the episode runs: each method
-    is shadowed on its instance by a timer around it (about 0.5 us a call)."""
-    acc = dict.fromkeys(PARTS, 0.0)
+    """Time [s] spent in each of :data:`PARTS` the episode has, accumulated as it runs: each
+    method is shadowed on its instance by a timer around it (about 0.5 us a call)."""
+    acc: dict[str, float] = {}
     for part, (owner, name) in PARTS.items():
-        obj = ep if owner is None else getattr(ep, owner)
+        obj = _owner(ep, owner)
+        if obj is None:
+            continue
+        acc[part] = 0.0
         fn = getattr(obj, name)
 
         def timed(*args, _fn=fn, _part=part, **kw):
