@@ -141,7 +141,26 @@ _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 def load_located(text: str, path: str) -> LV | None:
-    """Parse YAML text into located values; raises YamlError with a position."""
+    """Parse YAML text into located values; raises YamlError with a position. A text parsed
+    before in this process (the same text, from the same path) gives the same values again:
+    nothing changes them once built, and a study's trials each read the same task, world and
+    object files (about 5 ms a trial)."""
+    key = (text, path)
+    if key in _PARSED:
+        return _PARSED[key]
+    got = _parse(text, path)
+    if len(_PARSED) >= _MAX_PARSED:
+        _PARSED.clear()
+    _PARSED[key] = got
+    return got
+
+
+# the texts ``load_located`` parsed in this process, by (text, path); bounded
+_PARSED: dict[tuple[str, str], LV | None] = {}
+_MAX_PARSED = 64
+
+
+def _parse(text: str, path: str) -> LV | None:
     try:
         node = yaml.compose(text, Loader=_LOADER)
     except yaml.MarkedYAMLError as exc:

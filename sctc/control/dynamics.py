@@ -18,8 +18,9 @@ class RobotModel:
     """
 
     def __init__(self, xml: Path | None = None) -> None:
-        self.model = pin.buildModelFromMJCF(str(xml or edan_xml()))
+        self.model = _built(Path(xml or edan_xml())).copy()
         self.data = self.model.createData()
+        self._text: str | None = None
         names = [self.model.names[i] for i in range(1, self.model.njoints)]
         if tuple(names) != ROBOT_JOINTS:
             raise ValueError(
@@ -31,6 +32,13 @@ class RobotModel:
         self.arm = np.arange(len(BASE_JOINTS), len(BASE_JOINTS) + len(ARM_JOINTS))
         self.hand = np.arange(self.arm[-1] + 1, self.arm[-1] + 1 + len(HAND_JOINTS))
         self.tcp = self.frame(TCP_SITE)
+
+    def text(self) -> str:
+        """The model in Pinocchio's text archive (``saveToString``), as the compiled cycle
+        loads it; made once per robot (about 2 ms)."""
+        if self._text is None:
+            self._text = self.model.saveToString()
+        return self._text
 
     def frame(self, name: str) -> int:
         """Pinocchio frame id of an MJCF site or body ``name``."""
@@ -56,3 +64,23 @@ class RobotModel:
     def gravity(self, q: np.ndarray) -> np.ndarray:
         """Generalized gravity torques [N*m] (or [N] for the slide joints)."""
         return pin.computeGeneralizedGravity(self.model, self.data, q)
+
+
+# the models built from MJCF in this process, by file and modification time: a study's
+# trials each build a robot (4 ms from the file, 0.04 ms as a copy of this one)
+_BUILT: dict[tuple[str, int], pin.Model] = {}
+
+
+def _built(xml: Path) -> pin.Model:
+    """Pinocchio's model of ``xml``, built once per process while the file is unchanged;
+    callers copy it (``RobotModel`` owns its model)."""
+    try:
+        key = (str(xml.resolve()), xml.stat().st_mtime_ns)
+    except OSError:
+        return pin.buildModelFromMJCF(str(xml))  # Pinocchio says why it cannot read it
+    got = _BUILT.get(key)
+    if got is None:
+        if len(_BUILT) >= 8:
+            _BUILT.clear()
+        got = _BUILT[key] = pin.buildModelFromMJCF(str(xml))
+    return got

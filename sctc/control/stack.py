@@ -8,6 +8,7 @@ in CasADi (``sctc.control.compiled``); Pinocchio supplies kinematics and dynamic
 
 from __future__ import annotations
 
+import functools
 import math
 from pathlib import Path
 from typing import NamedTuple
@@ -56,6 +57,34 @@ class StackOutput(NamedTuple):
 
 
 _HAND_IDX = np.array([ROBOT_JOINTS.index(n) for n in HAND_ACTUATED])
+
+
+@functools.lru_cache(maxsize=8)
+def _laws(
+    dt: float,
+    regularization: float,
+    hand_damping: float,
+    nv: int,
+    hand_idx: tuple[int, ...],
+    damping: tuple[float, ...],
+    observer_gain: float,
+    compiled: bool,
+) -> tuple[ca.Function, ca.Function, Path | None, Path | None]:
+    """The stack's law and observer (``dt`` [s], the joints' ``damping`` [N*m*s/rad]) and
+    their shared libraries (None: interpreted), built once per process for the same
+    arguments: building and hashing them took about a third of an episode's set-up. Their
+    callers bind buffers of their own (``Buffered``), so stacks share them."""
+    law = build_law(dt, regularization, hand_damping, nv, hand_idx)
+    obs = build_observer(nv, dt, observer_gain, np.asarray(damping, dtype=float))
+    law_lib = native_library(law) if compiled else None
+    obs_lib = native_library(obs) if compiled else None
+    if law_lib is not None:
+        law = ca.external(law.name(), str(law_lib))
+    if obs_lib is not None:
+        obs = ca.external(obs.name(), str(obs_lib))
+    return law, obs, law_lib, obs_lib
+
+
 _NR = N_BASE + N_ARM
 _ARM = slice(N_BASE, _NR)
 _PREV_V, _PREV_W, _HEADING = WB.index("prev_v"), WB.index("prev_w"), WB.index("heading")
@@ -89,25 +118,20 @@ class ControllerStack:
         self.wb_cfg = whole_body or WholeBodyConfig()
         self.hand = HandController(hand)
         self.safety = SafetyMonitor()
-        law = build_law(
+        damping = tuple(float(x) for x in np.asarray(self.robot.model.damping, dtype=float))
+        law, obs, law_lib, obs_lib = _laws(
             dt,
-            self.impedance.regularization,
-            self.hand.cfg.damping,
+            float(self.impedance.regularization),
+            float(self.hand.cfg.damping),
             self.robot.nv,
             tuple(int(i) for i in _HAND_IDX),
+            damping,
+            float(observer_gain),
+            bool(compiled),
         )
-        damping = np.asarray(self.robot.model.damping, dtype=float)
-        obs = build_observer(self.robot.nv, dt, observer_gain, damping)
         # the compiled laws' shared libraries (None: interpreted), for sctc.native's cycle
-        self.law_library: Path | None = None
-        self.observer_library: Path | None = None
-        if compiled:
-            self.law_library = native_library(law)
-            self.observer_library = native_library(obs)
-            if self.law_library is not None:
-                law = ca.external(law.name(), str(self.law_library))
-            if self.observer_library is not None:
-                obs = ca.external(obs.name(), str(self.observer_library))
+        self.law_library: Path | None = law_lib
+        self.observer_library: Path | None = obs_lib
         self._law = Buffered(law)
         # the observer reads the velocity and the Jacobian the law was given
         self._obs = Buffered(obs, shared={2: self._law.args[2], 6: self._law.args[1]})

@@ -115,7 +115,32 @@ def command(tc: Toolchain, src: Path, out: Path) -> list[str]:
 def library(cache_dir: Path | None = None, source_file: Path = SOURCE) -> Path:
     """The compiled library of ``source_file`` (``SOURCE``, ``SKILL_SOURCE`` or
     ``WATCH_SOURCE``), built if
-    not cached; ``NativeUnavailable`` if it cannot be built."""
+    not cached; ``NativeUnavailable`` if it cannot be built. Within a process, a library
+    found once is found again without the toolchain's probe and the source's hash (about
+    2 ms a call, several calls an episode's set-up) while its source, the compiler and the
+    library file stay as they were."""
+    key: tuple | None
+    try:
+        st = source_file.stat()
+        env = (os.environ.get("CXX"), os.environ.get("PATH"))
+        key = (cache_dir, source_file, st.st_mtime_ns, st.st_size, *env)
+    except OSError:
+        key = None
+    found = _FOUND.get(key) if key is not None else None
+    if found is not None and found.exists():
+        return found
+    lib = _library(cache_dir, source_file)
+    if key is not None:
+        _FOUND[key] = lib
+    return lib
+
+
+# the libraries found in this process (``library``), by their source's file, its stamps
+# and what picks the compiler
+_FOUND: dict[tuple, Path] = {}
+
+
+def _library(cache_dir: Path | None, source_file: Path) -> Path:
     tc = toolchain()
     if source_file.name == SKILL_SOURCE.name and not (tc.includes[0] / "proxsuite").is_dir():
         raise NativeUnavailable(f"proxsuite's C++ headers are not under {tc.includes[0]}")

@@ -113,7 +113,7 @@ class NativeCycle:
         k = self._keep
         err = ctypes.create_string_buffer(1024)
         self._handle = dll.sctc_cycle_new(
-            rm.model.saveToString().encode(),
+            rm.text().encode(),
             sim.model._address,
             sim.data._address,
             int(rm.tcp),

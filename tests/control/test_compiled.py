@@ -40,3 +40,17 @@ def test_compiled_equals_interpreted_and_numpy_follower(robot_model, hold):
         c = ref.step(Hc, a.H_cmd[:3, 3], box)
         np.testing.assert_allclose(a.base, c, atol=1e-9)
     assert abs(a.base.forward) > 0.0  # the box was left, so the base was commanded
+
+
+def test_stacks_share_their_laws_and_a_robots_model_is_its_own():
+    from sctc.control.dynamics import RobotModel
+
+    a, b = ControllerStack(), ControllerStack()
+    assert a._law.f is b._law.f and a._obs.f is b._obs.f  # built and hashed once
+    assert a.law_library == b.law_library is not None
+    assert a._law.args[5] is not b._law.args[5]  # each binds buffers of its own
+    ra, rb = RobotModel(), RobotModel()
+    assert ra.model is not rb.model and ra.model == rb.model
+    ra.model.damping[0] += 1.0
+    assert RobotModel().model == rb.model != ra.model
+    assert rb.text() == rb.model.saveToString() and rb.text() is rb.text()

@@ -100,3 +100,20 @@ def test_pathological_files(tmp_path):
         assert errors, name
         assert all(d.span is not None for d in errors), name
     assert not Path("/tmp/pwned").exists()
+
+
+def test_a_yaml_text_is_parsed_once_and_its_errors_each_time(monkeypatch):
+    import pytest
+
+    from sctc import located_yaml as ly
+
+    monkeypatch.setattr(ly, "_PARSED", {})
+    text = "a: [1, 2]\nb: {c: x}\n"
+    first = ly.load_located(text, "w.yaml")
+    assert ly.load_located(text, "w.yaml") is first
+    other = ly.load_located(text, "v.yaml")  # another file: its own spans
+    assert other is not first and other.span.path == "v.yaml"
+    assert first.get("a").value[1].value == 2 and first.get("b").span.line == 2
+    for _ in range(2):
+        with pytest.raises(ly.YamlError, match="not valid YAML"):
+            ly.load_located("a: [1,\n", "bad.yaml")

@@ -139,3 +139,29 @@ def test_the_compiler_runs_with_its_time_shown_and_its_errors_kept(capsys, monke
     with pytest.raises(subprocess.CalledProcessError) as e:
         _compile([sys.executable, "-c", "import sys; sys.exit('bad line 3')"], "skill.cpp")
     assert e.value.returncode == 1 and "bad line 3" in e.value.stderr
+
+
+def test_a_library_is_found_once_per_process_while_it_and_its_source_stay(monkeypatch, tmp_path):
+    from sctc.native import build
+
+    src = tmp_path / "cycle.cpp"
+    src.write_text("// one\n")
+    lib = tmp_path / "built.so"
+    calls = []
+
+    def fake(cache_dir, source_file):
+        calls.append(source_file)
+        lib.write_text("x")
+        return lib
+
+    monkeypatch.setattr(build, "_FOUND", {})
+    monkeypatch.setattr(build, "_library", fake)
+    assert build.library(tmp_path, src) == lib == build.library(tmp_path, src)
+    assert len(calls) == 1
+    lib.unlink()  # the file is gone: looked for (and built) again
+    build.library(tmp_path, src)
+    src.write_text("// two, longer\n")  # the source changed
+    build.library(tmp_path, src)
+    monkeypatch.setenv("CXX", "another-compiler")
+    build.library(tmp_path, src)
+    assert len(calls) == 4
