@@ -248,7 +248,7 @@ class PlanIntent:
         S = rt.target_pose
         M = np.asarray(pv.mapping, float)
         ch = channels_for(M, ee_twist(it.point, it.v, it.w, S[:3, 3]))
-        peak = float(np.max(np.abs(ch), initial=0.0))
+        peak = max(map(abs, ch.tolist()), default=0.0)  # np.max(np.abs(ch), initial=0.0)
         if 1e-6 < peak < self.min_push:  # a wanted motion is made, not crept towards
             ch = ch * (self.min_push / peak)
         self._step(rt, UserInput(tuple(float(c) for c in ch), bool(it.trigger)), seen)

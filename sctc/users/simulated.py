@@ -127,7 +127,7 @@ class SimulatedUser:
 
     def _push(self, c: np.ndarray) -> np.ndarray:
         """Users push at least ``min_push`` when they want motion at all."""
-        peak = float(np.max(np.abs(c), initial=0.0))
+        peak = max(map(abs, c.tolist()), default=0.0)  # np.max(np.abs(c), initial=0.0)
         if 1e-3 < peak < self.profile.min_push:
             c = c * (self.profile.min_push / peak)
         return c

@@ -190,6 +190,34 @@ def test_the_least_squares_are_numpys_to_the_last_bit():
         _lstsq(np.full((6, 3), np.nan), np.ones(6), 0.05)
 
 
+def test_the_channels_are_numpys_least_squares_to_the_last_bit():
+    """channels_for checks its columns and scales on Python floats: the same bits as the
+    numpy expressions it stands for, dead and near-dead columns and list input included."""
+
+    def reference(M, tw, rot_weight=0.1, rcond=0.05):
+        M = np.asarray(M, dtype=float)
+        W = np.array([1.0, 1.0, 1.0, rot_weight, rot_weight, rot_weight])
+        A, b = W[:, None] * M, W * np.asarray(tw, dtype=float)
+        c = np.linalg.lstsq(A, b, rcond=rcond)[0]
+        c = np.where(np.abs(M).sum(axis=0) > 1e-12, c, 0.0)
+        peak = float(np.abs(c).max()) if c.size else 0.0
+        return c / peak if peak > 1.0 else c
+
+    rng = np.random.default_rng(3)
+    for k in range(2000):
+        n = 1 + k % 6
+        M = rng.normal(size=(6, n)) * 10.0 ** rng.integers(-4, 3)
+        if k % 4 == 0:
+            M[:, k % n] = 0.0  # a channel that moves nothing
+        if k % 9 == 0:
+            M[:, 0] = 1e-13 * rng.normal(size=6)  # one that moves next to nothing
+        tw = rng.normal(size=6) * 10.0 ** rng.integers(-3, 2)
+        rw = (0.1, 1.0)[k % 2]
+        args = (M.tolist(), list(tw)) if k % 5 == 0 else (M, tw)
+        got, want = channels_for(*args, rot_weight=rw), reference(M, tw, rw)
+        assert got.shape == want.shape and got.tobytes() == want.tobytes(), k
+
+
 def test_the_manual_users_plan_runs_on_the_compiled_cycle():
     """The plan's cycle compiled (as the episode's runtime under shared control) keeps the
     interpreted plan's phases and targets, through the pour's transitions."""
